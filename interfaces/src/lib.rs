@@ -8,8 +8,10 @@
 //! - [`export_fmu!`] and [`export`]: every fmi2* symbol for a `Unit`;
 //! - [`model_description`]: modelDescription.xml, generated and parsed;
 //! - [`import`]: loading any FMU (plugin, folder or `.fmu`) and calling it;
+//! - [`contact_geometry`]: the hook head capsule chain units share;
 //! - [`harness`]: driving a `Unit` directly in its own crate's tests.
 
+pub mod contact_geometry;
 pub mod export;
 pub mod fmi2;
 pub mod harness;

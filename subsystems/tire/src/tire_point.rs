@@ -42,7 +42,7 @@ use crate::parameters::{ParameterPorts, TireParameters};
 use crate::slip::{slip_angle, slip_ratio};
 use nalgebra::{Quaternion, UnitQuaternion, Vector3};
 use serde::{Deserialize, Serialize};
-use tailhook_interfaces::nodes::NodeLoad;
+use tailhook_interfaces::nodes::{NodeLoad, NodeMotion};
 use tailhook_interfaces::{RealRef, StepIo, Unit, UnitError, UnitInfo, Values, VariableTable};
 
 /// Value references of the unit.
@@ -65,6 +65,55 @@ pub struct TirePorts {
     centre: [RealRef; 3],
     axis: [RealRef; 3],
     loaded_radius: RealRef,
+    cable: CablePorts,
+}
+
+/// Node `cable`: the wheel as the cable unit's tire-cable contact sees it.
+/// The tire owns the motion (wheel centre, axle frame, their velocities;
+/// the frame does not spin with the wheel) and takes the cable's load on the
+/// wheel (force at the centre, moment about it). Extra components publish
+/// the contact geometry: `cable.outer_radius[1]` (unloaded R0),
+/// `cable.loaded_radius[1]` (centre to deck along the lowest point),
+/// `cable.width[1]` (section width) and `cable.spin_rate[1]` (absolute spin
+/// about the axle frame's y axis, so the cable can find the tread's velocity).
+#[derive(Debug, Clone)]
+pub struct CablePorts {
+    node: NodeMotion,
+    outer_radius: RealRef,
+    loaded_radius: RealRef,
+    width: RealRef,
+    spin_rate: RealRef,
+}
+
+impl CablePorts {
+    fn declare(t: &mut VariableTable, axle: &NodeLoad) -> Self {
+        let node = t.node_motion("cable", "wheel centre and axle frame for the cable unit's tire-cable contact");
+        let ports = Self {
+            node,
+            outer_radius: t.output("cable.outer_radius[1]", "m", "unloaded outer radius R0, for tire-cable contact"),
+            loaded_radius: t.output(
+                "cable.loaded_radius[1]",
+                "m",
+                "centre to deck along the lowest point, for tire-cable contact",
+            ),
+            width: t.output("cable.width[1]", "m", "section width, for tire-cable contact"),
+            spin_rate: t.output("cable.spin_rate[1]", "rad/s", "absolute wheel spin about the axle frame's y axis"),
+        };
+        t.kinematics_feedthrough(axle, &node);
+        t.feedthrough(ports.loaded_radius, &axle.kinematics());
+        ports
+    }
+
+    /// The cable's force on the wheel (at the centre) and moment about the
+    /// centre, D, at `tau` into the step.
+    fn load(&self, input: impl Fn(RealRef) -> f64) -> Result<(Vector3<f64>, Vector3<f64>), UnitError> {
+        let vec = |r: &[RealRef; 3]| Vector3::new(input(r[0]), input(r[1]), input(r[2]));
+        let (f, m) = (vec(&self.node.f), vec(&self.node.m));
+        if f.iter().chain(m.iter()).any(|x| !x.is_finite()) {
+            return Err(UnitError::new(format!("cable load on the wheel is not finite: f {f:?}, m {m:?}")));
+        }
+        Ok((f, m))
+    }
 }
 
 /// The unit: its parameters and its state.
@@ -126,11 +175,19 @@ impl TirePoint {
     }
 
     /// Force on the axle and moment about the wheel centre, in D.
-    fn axle_load(&self, l: &Load, w: Vector3<f64>) -> (Vector3<f64>, Vector3<f64>) {
+    /// `cable` is the cable unit's force on the wheel and moment about its
+    /// centre: its force passes to the axle, its moment does too except the
+    /// part along the spin axis, which spins the wheel.
+    fn axle_load(
+        &self,
+        l: &Load,
+        w: Vector3<f64>,
+        cable: (Vector3<f64>, Vector3<f64>),
+    ) -> (Vector3<f64>, Vector3<f64>) {
         let c = &l.contact;
         let normal = l.normal * Vector3::z();
-        let tangential = l.longitudinal * c.heading + l.lateral * c.lateral;
-        let contact_moment = c.normal_arm.cross(&normal) + c.tread_arm.cross(&tangential);
+        let tangential = l.longitudinal * c.heading + l.lateral * c.lateral + cable.0;
+        let contact_moment = c.normal_arm.cross(&normal) + c.tread_arm.cross(&(tangential - cable.0)) + cable.1;
         let free_bearing = contact_moment - contact_moment.dot(&c.axis) * c.axis;
         let bearing_reaction = -self.bearing_torque(l.omega) * c.axis;
         let gyroscopic = -self.p.wheel_inertia * self.spin * w.cross(&c.axis);
@@ -138,16 +195,17 @@ impl TirePoint {
     }
 
     /// Advances the spin and the dissipated energy over one sub-step of `h`
-    /// seconds, with the kinematics `k` at the sub-step's end.
-    fn substep(&mut self, k: &Kinematics, h: f64) {
+    /// seconds, with the kinematics `k` at the sub-step's end and the cable's
+    /// torque about the spin axis `cable_torque` (N.m).
+    fn substep(&mut self, k: &Kinematics, h: f64, cable_torque: f64) {
         let p = &self.p;
         let c = Contact::new(k, p.radius, p.deck_height);
         let omega0 = self.spin - c.axle_spin_rate;
         let l = self.load(c, omega0);
         let (inertia, r_e) = (p.wheel_inertia, c.effective_radius);
-        // I (omega1 - omega0) = -h R_e (F + g (omega1 - omega0)), g >= 0.
+        // I (omega1 - omega0) = -h R_e (F + g (omega1 - omega0)) + h T_cable, g >= 0.
         let g = l.d_longitudinal_d_omega.max(0.0);
-        let d_tire = -h * r_e * l.longitudinal / (inertia + h * r_e * g);
+        let d_tire = h * (cable_torque - r_e * l.longitudinal) / (inertia + h * r_e * g);
         let mut trial = omega0 + d_tire;
         // Friction opposes the slip, so it can bring the slip ratio to zero
         // within a sub-step but never reverse it: where the linearization
@@ -158,7 +216,7 @@ impl TirePoint {
             trial = free_rolling;
         }
         // The force consistent with the spin change (what the tread applied).
-        let applied = -inertia * (trial - omega0) / (h * r_e);
+        let applied = (h * cable_torque - inertia * (trial - omega0)) / (h * r_e);
         // Coulomb bearing friction: stops the relative spin, never reverses it.
         let stop = p.bearing_friction_torque * h / inertia;
         let omega1 = if trial.abs() <= stop { 0.0 } else { trial - stop.copysign(trial) };
@@ -172,10 +230,10 @@ impl TirePoint {
     }
 
     /// Writes every output for the kinematics `k`.
-    fn write(&self, ports: &TirePorts, values: &mut Values, k: &Kinematics) {
+    fn write(&self, ports: &TirePorts, values: &mut Values, k: &Kinematics, cable: (Vector3<f64>, Vector3<f64>)) {
         let c = Contact::new(k, self.p.radius, self.p.deck_height);
         let l = self.load(c, self.spin - c.axle_spin_rate);
-        let (f, m) = self.axle_load(&l, k.w);
+        let (f, m) = self.axle_load(&l, k.w, cable);
         values.set_vec3(&ports.axle.f, f.into());
         values.set_vec3(&ports.axle.m, m.into());
         values.set_real(ports.deflection, c.deflection);
@@ -193,6 +251,17 @@ impl TirePoint {
         values.set_vec3(&ports.centre, k.r.into());
         values.set_vec3(&ports.axis, c.axis.into());
         values.set_real(ports.loaded_radius, self.p.radius - c.deflection);
+        let n = &ports.cable;
+        values.set_vec3(&n.node.r, k.r.into());
+        for (i, x) in [k.q.w, k.q.i, k.q.j, k.q.k].into_iter().enumerate() {
+            values.set_real(n.node.q[i], x);
+        }
+        values.set_vec3(&n.node.v, k.v.into());
+        values.set_vec3(&n.node.w, k.w.into());
+        values.set_real(n.outer_radius, self.p.radius);
+        values.set_real(n.loaded_radius, self.p.radius - c.deflection);
+        values.set_real(n.width, self.p.width);
+        values.set_real(n.spin_rate, self.spin);
     }
 }
 
@@ -267,6 +336,7 @@ impl Unit for TirePoint {
             axis: [0, 1, 2]
                 .map(|i| t.output(&format!("axis[{}]", i + 1), "1", &format!("unit spin axis in D, {}", axes[i]))),
             loaded_radius: t.output("loaded_radius", "m", "distance from the centre to the deck along the lowest point"),
+            cable: CablePorts::declare(t, &axle),
         };
         // These are functions of the kinematics at the step's end; the two
         // integrals (energy_dissipated, spin_kinetic_energy) depend on them only
@@ -296,7 +366,8 @@ impl Unit for TirePoint {
         let k = kinematics(&ports.axle, |r| values.real(r))?;
         let axle_spin_rate = Contact::new(&k, p.radius, p.deck_height).axle_spin_rate;
         let unit = Self { spin: p.initial_spin + axle_spin_rate, dissipated: 0.0, p };
-        unit.write(ports, values, &k);
+        let cable = ports.cable.load(|r| values.real(r))?;
+        unit.write(ports, values, &k, cable);
         Ok(unit)
     }
 
@@ -307,11 +378,14 @@ impl Unit for TirePoint {
         for i in 1..=n as u64 {
             let tau = if i == n as u64 { io.h } else { i as f64 * h };
             let k = kinematics(&ports.axle, |r| io.input_at(r, tau))?;
-            self.substep(&k, h);
+            let (_, m_cable) = ports.cable.load(|r| io.input_at(r, tau))?;
+            let axis = k.q * Vector3::y();
+            self.substep(&k, h, m_cable.dot(&axis));
             end = Some(k);
         }
         let k = end.expect("at least one sub-step");
-        self.write(ports, io.values, &k);
+        let cable = ports.cable.load(|r| io.input_at(r, io.h))?;
+        self.write(ports, io.values, &k, cable);
         Ok(())
     }
 }

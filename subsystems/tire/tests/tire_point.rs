@@ -345,3 +345,36 @@ fn energy_balance_with_rotating_cambered_axle_and_bearing_friction() {
     assert!(h.get("deflection") > 0.015 && h.get("lateral_force").abs() > 1e3);
     assert!(residual.abs() < 1e-2 * work.abs());
 }
+
+/// Node `cable`: the wheel's kinematics and geometry go out unchanged, the
+/// cable's force on an airborne wheel reaches the axle whole, and its moment
+/// about the spin axis spins the wheel up by I dOmega = T dt (free bearing,
+/// no deck contact: the closed form of a torque on a free wheel, to 1e-9)
+/// while the transverse moment passes to the axle.
+#[test]
+fn cable_load_passes_to_the_axle_and_its_axial_torque_spins_the_wheel() {
+    let mut h = Harness::new();
+    h.set("bearing_friction_torque", 0.0);
+    let q = UnitQuaternion::from_euler_angles(0.1, 0.0, 0.2);
+    let (r, v) = (Vector3::new(3.0, -1.0, 1.5), Vector3::new(50.0, 0.0, -1.0));
+    h.set_axle(r, q, v, Vector3::zeros());
+    let (f, torque) = (Vector3::new(-2.0e3, 500.0, -8.0e3), 300.0);
+    let axis = q * Vector3::y();
+    let transverse = Vector3::new(0.0, 0.0, 700.0) - Vector3::new(0.0, 0.0, 700.0).dot(&axis) * axis;
+    h.set_vec3("cable.f", f);
+    h.set_vec3("cable.m", transverse + torque * axis);
+    h.initialize().unwrap();
+    assert!((h.vec3("cable.r") - r).norm() < 1e-12 && (h.vec3("cable.v") - v).norm() < 1e-12);
+    assert_eq!(h.get("cable.outer_radius[1]"), R0);
+    assert_eq!(h.get("in_contact"), 0.0);
+    let inertia = h.get("wheel_inertia");
+    let dt = 1e-3;
+    for _ in 0..10 {
+        h.set_vec3("axle.r", h.vec3("axle.r") + v * dt);
+        h.step(dt).unwrap();
+    }
+    assert!((h.vec3("axle.f") - f).norm() < 1e-9 * f.norm(), "axle.f {:?}", h.vec3("axle.f"));
+    assert!((h.vec3("axle.m") - transverse).norm() < 1e-9 * transverse.norm(), "axle.m {:?}", h.vec3("axle.m"));
+    let expected = torque * 10.0 * dt / inertia;
+    assert!((h.get("cable.spin_rate[1]") - expected).abs() < 1e-9 * expected, "spin {}", h.get("cable.spin_rate[1]"));
+}

@@ -1,0 +1,1 @@
+//! The `cable-string` unit as an FMI 2.0 Co-Simulation shared library (work in progress).

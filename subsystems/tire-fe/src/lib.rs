@@ -1,0 +1,1 @@
+//! Finite-element tire: Mooney-Rivlin hexahedral tread and sidewalls, carcass, gas cavity (work in progress).
