@@ -60,7 +60,7 @@ impl HeadGeometry {
     pub fn validate(&self) -> Result<(), String> {
         for (k, c) in self.capsules.iter().enumerate() {
             let finite = c.a.iter().chain(&c.b).all(|x| x.is_finite());
-            if !finite || !(c.radius.is_finite() && c.radius > 0.0) {
+            if !(finite && c.radius.is_finite() && c.radius > 0.0) {
                 return Err(format!(
                     "head_capsule[{}] ({}): expected finite end points and a positive radius, got a = {:?}, b = {:?}, radius = {}",
                     k + 1,

@@ -43,6 +43,11 @@ impl<U: Unit> UnitHarness<U> {
             .value_reference
     }
 
+    /// Whether the unit declares a variable `name`.
+    pub fn has(&self, name: &str) -> bool {
+        self.table.variables().iter().any(|v| v.name == name)
+    }
+
     /// The handle of the Real variable `name` (panics if there is none).
     pub fn real(&self, name: &str) -> RealRef {
         RealRef(self.vr(name, BaseType::Real))

@@ -12,16 +12,21 @@
 //! - [`damper`]: the hold-down damper (gas spring and orifice);
 //! - [`dynamics`]: the two equations of motion and the pivot load;
 //! - [`stress`]: von Mises stress along the shank;
-//! - [`ports`]: the unit's variables;
-//! - [`unit`]: the `hook-rigid` unit and its RK4 sub-stepping.
+//! - [`ports`]: the variables both levels share;
+//! - [`regions`]: hook regions and stress stations;
+//! - [`unit`]: the `hook-rigid` unit and its RK4 sub-stepping;
+//! - [`fe`]: the `hook-fe` unit, the hook as co-rotational beams.
 
 pub mod damper;
 pub mod dynamics;
+pub mod fe;
 pub mod kinematics;
 pub mod params;
 pub mod ports;
+pub mod regions;
 pub mod stress;
 pub mod unit;
 
+pub use fe::HookFe;
 pub use params::HookParams;
 pub use unit::HookRigid;

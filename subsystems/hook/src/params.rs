@@ -11,6 +11,7 @@
 use crate::damper::HoldDownDamper;
 use serde::{Deserialize, Serialize};
 use tailhook_interfaces::UnitError;
+use tailhook_interfaces::contact_geometry::HeadGeometry;
 
 /// Standard gravity, m/s^2 (ISO 80000-3).
 pub const STANDARD_GRAVITY: f64 = 9.80665;
@@ -79,8 +80,12 @@ pub struct HookParams {
     pub initial_theta_rate: f64,
     pub initial_psi: f64,
     pub initial_psi_rate: f64,
-    /// Largest RK4 sub-step, s. Default 1e-4.
+    /// Largest RK4 sub-step, s. Default 1e-4 (hook-rigid only).
     pub max_substep: f64,
+    /// Head contact geometry (capsule chain, head frame), published for the
+    /// cable unit; its capsules' extents along the head x axis name the
+    /// hook regions the stress peak is reported in.
+    pub head: HeadGeometry,
 }
 
 impl Default for HookParams {
@@ -117,6 +122,7 @@ impl Default for HookParams {
             initial_psi: 0.0,
             initial_psi_rate: 0.0,
             max_substep: 1e-4,
+            head: HeadGeometry::default(),
         }
     }
 }
@@ -151,6 +157,13 @@ impl HookParams {
     /// Refuses the first non-physical parameter, naming it.
     pub fn validate(&self) -> Result<(), UnitError> {
         positive("length", self.length, "m")?;
+        self.validate_mass_properties()?;
+        self.validate_mechanism()
+    }
+
+    /// The rigid body's mass, centre of mass and inertia (hook-rigid's
+    /// parameters; hook-fe computes them from its mesh).
+    pub fn validate_mass_properties(&self) -> Result<(), UnitError> {
         positive("mass", self.mass, "kg")?;
         if !(self.cg_distance.is_finite() && self.cg_distance > 0.0 && self.cg_distance <= self.length) {
             return Err(UnitError::parameter("cg_distance", self.cg_distance, "0 < d <= length (m)"));
@@ -163,6 +176,12 @@ impl HookParams {
                 return Err(UnitError::parameter(name, i, &format!("at least mass * cg_distance^2 = {md2} (kg m^2)")));
             }
         }
+        Ok(())
+    }
+
+    /// Everything but the mass properties.
+    pub fn validate_mechanism(&self) -> Result<(), UnitError> {
+        positive("length", self.length, "m")?;
         positive("tip_radius", self.tip_radius, "m")?;
         finite("theta_min", self.theta_min)?;
         if !(self.theta_max.is_finite() && self.theta_max > self.theta_min) {
@@ -210,6 +229,7 @@ impl HookParams {
         ] {
             finite(name, x)?;
         }
+        self.head.validate().map_err(UnitError::new)?;
         positive("max_substep", self.max_substep, "s")
     }
 }

@@ -1,19 +1,36 @@
-//! The unit's variables: parameters, node ports and outputs, and reading the
-//! parameters back into a [`HookParams`].
+//! The variables both hook levels share: parameters, node ports and
+//! outputs, and reading the parameters back into a [`HookParams`].
+//!
+//! `hook-rigid` and `hook-fe` declare the same nodes and outputs, so a
+//! scenario swaps one for the other by plugin name. The rigid body's mass
+//! properties (mass, cg_distance, inertia_pitch, inertia_yaw) and its RK4
+//! `max_substep` are parameters of `hook-rigid` only: `hook-fe` computes the
+//! first four from its mesh and reports them as outputs.
 
 use crate::damper::HoldDownDamper;
 use crate::params::HookParams;
+use crate::regions::STRESS_STATIONS;
+use tailhook_interfaces::contact_geometry::{
+    HEAD_CONTACT_POINT, HEAD_EFFECTIVE_MASS, HeadGeometry, HeadGeometryRefs, declare_head_geometry,
+};
 use tailhook_interfaces::nodes::{NodeLoad, NodeMotion};
 use tailhook_interfaces::{RealRef, Values, VariableTable};
+
+/// Which hook unit declares the variables.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Level {
+    Rigid,
+    Fe,
+}
 
 /// Parameter handles, one per [`HookParams`] field.
 #[derive(Debug, Clone)]
 pub struct ParamPorts {
     length: RealRef,
-    mass: RealRef,
-    cg_distance: RealRef,
-    inertia_pitch: RealRef,
-    inertia_yaw: RealRef,
+    mass: Option<RealRef>,
+    cg_distance: Option<RealRef>,
+    inertia_pitch: Option<RealRef>,
+    inertia_yaw: Option<RealRef>,
     tip_radius: RealRef,
     theta_min: RealRef,
     theta_max: RealRef,
@@ -47,7 +64,8 @@ pub struct ParamPorts {
     initial_theta_rate: RealRef,
     initial_psi: RealRef,
     initial_psi_rate: RealRef,
-    max_substep: RealRef,
+    max_substep: Option<RealRef>,
+    pub geometry: HeadGeometryRefs,
 }
 
 /// Output handles besides the nodes.
@@ -75,6 +93,12 @@ pub struct OutputPorts {
     pub max_von_mises: RealRef,
     pub max_von_mises_so_far: RealRef,
     pub max_von_mises_location: RealRef,
+    pub max_von_mises_region: RealRef,
+    pub max_von_mises_so_far_region: RealRef,
+    pub von_mises_along: [RealRef; STRESS_STATIONS],
+    pub strain_energy: RealRef,
+    pub deck_travel: RealRef,
+    pub effective_mass: RealRef,
 }
 
 #[derive(Debug, Clone)]
@@ -82,7 +106,34 @@ pub struct HookPorts {
     pub params: ParamPorts,
     pub pivot: NodeLoad,
     pub head: NodeMotion,
+    /// Where the cable's load acts, head frame, m (`head.contact_point[1..3]`).
+    pub head_contact_point: [RealRef; 3],
     pub outputs: OutputPorts,
+}
+
+impl HookPorts {
+    /// Parameters, nodes and outputs common to both levels; the caller adds
+    /// its own parameters and outputs.
+    pub fn declare(t: &mut VariableTable, level: Level) -> Self {
+        let params = declare_params(t, level);
+        let pivot = t.node_load("pivot", "hook pivot on the fuselage assembly");
+        let head = t.node_motion("head", "hook head frame at the hook point");
+        let axes = ["x", "y", "z"];
+        let head_contact_point = [0, 1, 2].map(|i| {
+            t.input(
+                &format!("head.{HEAD_CONTACT_POINT}[{}]", i + 1),
+                0.0,
+                "m",
+                &format!("point of the cable's load on the head, head frame {}", axes[i]),
+            )
+        });
+        // The head kinematics follow the pivot's directly; like gear-oleo,
+        // the pivot load's direct dependence on the head load is not
+        // declared, so the master's order stays fuselage -> hook -> cable.
+        t.kinematics_feedthrough(&pivot, &head);
+        let outputs = declare_outputs(t);
+        Self { params, pivot, head, head_contact_point, outputs }
+    }
 }
 
 fn vec3_param(t: &mut VariableTable, name: &str, x: [f64; 3], unit: &str, what: &str) -> [RealRef; 3] {
@@ -90,25 +141,18 @@ fn vec3_param(t: &mut VariableTable, name: &str, x: [f64; 3], unit: &str, what: 
     [0, 1, 2].map(|i| t.parameter(&format!("{name}[{}]", i + 1), x[i], unit, &format!("{what}, {}", axes[i])))
 }
 
-pub fn declare_params(t: &mut VariableTable) -> ParamPorts {
+fn declare_params(t: &mut VariableTable, level: Level) -> ParamPorts {
     let d = HookParams::default();
     let m = d.damper;
+    let rigid = |t: &mut VariableTable, name: &str, x: f64, unit: &str, what: &str| {
+        (level == Level::Rigid).then(|| t.parameter(name, x, unit, what))
+    };
     ParamPorts {
         length: t.parameter("length", d.length, "m", "pivot to hook point along the shank (estimate)"),
-        mass: t.parameter("mass", d.mass, "kg", "hook mass (estimate)"),
-        cg_distance: t.parameter("cg_distance", d.cg_distance, "m", "pivot to centre of mass along the shank"),
-        inertia_pitch: t.parameter(
-            "inertia_pitch",
-            d.inertia_pitch,
-            "kg.m2",
-            "moment of inertia about the pivot, pitch",
-        ),
-        inertia_yaw: t.parameter(
-            "inertia_yaw",
-            d.inertia_yaw,
-            "kg.m2",
-            "moment of inertia about the pivot, lateral yaw",
-        ),
+        mass: rigid(t, "mass", d.mass, "kg", "hook mass (estimate)"),
+        cg_distance: rigid(t, "cg_distance", d.cg_distance, "m", "pivot to centre of mass along the shank"),
+        inertia_pitch: rigid(t, "inertia_pitch", d.inertia_pitch, "kg.m2", "moment of inertia about the pivot, pitch"),
+        inertia_yaw: rigid(t, "inertia_yaw", d.inertia_yaw, "kg.m2", "moment of inertia about the pivot, lateral yaw"),
         tip_radius: t.parameter("tip_radius", d.tip_radius, "m", "hook point sphere radius"),
         theta_min: t.parameter("theta_min", d.theta_min, "rad", "pitch up stop (0: shank straight aft)"),
         theta_max: t.parameter("theta_max", d.theta_max, "rad", "pitch down stop"),
@@ -208,11 +252,12 @@ pub fn declare_params(t: &mut VariableTable) -> ParamPorts {
             "rad/s",
             "lateral yaw rate at initialization",
         ),
-        max_substep: t.parameter("max_substep", d.max_substep, "s", "largest RK4 sub-step"),
+        max_substep: rigid(t, "max_substep", d.max_substep, "s", "largest RK4 sub-step"),
+        geometry: declare_head_geometry(t, &HeadGeometry::default()),
     }
 }
 
-pub fn declare_outputs(t: &mut VariableTable) -> OutputPorts {
+fn declare_outputs(t: &mut VariableTable) -> OutputPorts {
     let v3 = |t: &mut VariableTable, name: &str, unit: &str, what: &str| {
         let axes = ["x", "y", "z"];
         [0, 1, 2].map(|i| t.output(&format!("{name}[{}]", i + 1), unit, &format!("{what}, {}", axes[i])))
@@ -248,17 +293,49 @@ pub fn declare_outputs(t: &mut VariableTable) -> OutputPorts {
         max_von_mises: t.output("max_von_mises", "Pa", "peak von Mises stress over the shank now"),
         max_von_mises_so_far: t.output("max_von_mises_so_far", "Pa", "peak von Mises stress over the run"),
         max_von_mises_location: t.output("max_von_mises_location", "m", "distance from the pivot of the peak so far"),
+        max_von_mises_region: t.output(
+            "max_von_mises_region",
+            "1",
+            "region of the peak now: 1 head, 2 groove, 3 head-shank junction, 4 shank (HEAD_REGIONS order)",
+        ),
+        max_von_mises_so_far_region: t.output(
+            "max_von_mises_so_far_region",
+            "1",
+            "region of the peak so far, coded as max_von_mises_region",
+        ),
+        von_mises_along: std::array::from_fn(|k| {
+            t.output(
+                &format!("von_mises_along[{}]", k + 1),
+                "Pa",
+                &format!("von Mises stress at {:.4} of the length from the pivot", crate::regions::station_fraction(k)),
+            )
+        }),
+        strain_energy: t.output("strain_energy", "J", "elastic strain energy of the hook structure (0 if rigid)"),
+        deck_travel: t.output(
+            "deck_travel",
+            "m",
+            "hook point x relative to the deck's own motion, x_tip - deck_velocity.x t (rebound spans)",
+        ),
+        effective_mass: t.output(
+            &format!("head.{HEAD_EFFECTIVE_MASS}[1]"),
+            "kg",
+            "translational mass of the hook felt at the head, I_pitch / L^2",
+        ),
     }
 }
 
+/// The parameters as set; for `hook-fe` the rigid-only fields keep their
+/// defaults until the mesh replaces them.
 pub fn read_params(p: &ParamPorts, v: &Values) -> HookParams {
     let r = |x: RealRef| v.real(x);
+    let d = HookParams::default();
+    let o = |x: Option<RealRef>, default: f64| x.map_or(default, r);
     HookParams {
         length: r(p.length),
-        mass: r(p.mass),
-        cg_distance: r(p.cg_distance),
-        inertia_pitch: r(p.inertia_pitch),
-        inertia_yaw: r(p.inertia_yaw),
+        mass: o(p.mass, d.mass),
+        cg_distance: o(p.cg_distance, d.cg_distance),
+        inertia_pitch: o(p.inertia_pitch, d.inertia_pitch),
+        inertia_yaw: o(p.inertia_yaw, d.inertia_yaw),
         tip_radius: r(p.tip_radius),
         theta_min: r(p.theta_min),
         theta_max: r(p.theta_max),
@@ -294,6 +371,7 @@ pub fn read_params(p: &ParamPorts, v: &Values) -> HookParams {
         initial_theta_rate: r(p.initial_theta_rate),
         initial_psi: r(p.initial_psi),
         initial_psi_rate: r(p.initial_psi_rate),
-        max_substep: r(p.max_substep),
+        max_substep: o(p.max_substep, d.max_substep),
+        head: tailhook_interfaces::contact_geometry::read_head_geometry(&p.geometry, v),
     }
 }

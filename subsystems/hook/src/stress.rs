@@ -29,8 +29,8 @@ pub fn section(p: &HookParams) -> Section {
     Section::tube(p.youngs_modulus, p.poisson_ratio, 7850.0, p.section_outer_diameter, inner.max(0.0))
 }
 
-/// Peak von Mises stress over the shank (Pa) and its distance from the pivot (m).
-pub fn peak_von_mises(p: &HookParams, sec: &Section, e: &Evaluation, d: &Drive) -> (f64, f64) {
+/// Von Mises stress (Pa) of the shank section at `s` metres from the pivot.
+pub fn von_mises_at(p: &HookParams, sec: &Section, e: &Evaluation, d: &Drive, s: f64) -> f64 {
     let shank = e.frame.shank;
     let len = p.length;
     let gvec = Vector3::new(0.0, 0.0, -p.gravity);
@@ -41,29 +41,34 @@ pub fn peak_von_mises(p: &HookParams, sec: &Section, e: &Evaluation, d: &Drive) 
         let a = d.acc + e.alpha.cross(&r) + e.omega.cross(&e.omega.cross(&r));
         (gvec - a) * (p.mass / len)
     };
+    let mut force = tip_load;
+    let mut moment = shank.cross(&tip_load) * (len - s) + d.m_head;
+    let first = (s / ds).floor() as usize;
+    for j in first..SEGMENTS {
+        let lo = (j as f64 * ds).max(s);
+        let hi = (j + 1) as f64 * ds;
+        if hi <= lo {
+            continue;
+        }
+        let mid = 0.5 * (lo + hi);
+        let f = q_at(mid) * (hi - lo);
+        force += f;
+        moment += shank.cross(&f) * (mid - s);
+    }
+    let axial = shank.dot(&force);
+    let torsion = shank.dot(&moment);
+    let bending = (moment - shank * torsion).norm();
+    let sigma = axial.abs() / sec.area + bending * sec.cz / sec.iy;
+    let tau = torsion.abs() * sec.torsion_radius / sec.torsion_constant;
+    (sigma * sigma + 3.0 * tau * tau).sqrt()
+}
+
+/// Peak von Mises stress over the shank (Pa) and its distance from the pivot (m).
+pub fn peak_von_mises(p: &HookParams, sec: &Section, e: &Evaluation, d: &Drive) -> (f64, f64) {
     let mut best = (0.0, 0.0);
     for k in 0..STATIONS {
-        let s = len * k as f64 / STATIONS as f64;
-        let mut force = tip_load;
-        let mut moment = shank.cross(&tip_load) * (len - s) + d.m_head;
-        let first = (s / ds).floor() as usize;
-        for j in first..SEGMENTS {
-            let lo = (j as f64 * ds).max(s);
-            let hi = (j + 1) as f64 * ds;
-            if hi <= lo {
-                continue;
-            }
-            let mid = 0.5 * (lo + hi);
-            let f = q_at(mid) * (hi - lo);
-            force += f;
-            moment += shank.cross(&f) * (mid - s);
-        }
-        let axial = shank.dot(&force);
-        let torsion = shank.dot(&moment);
-        let bending = (moment - shank * torsion).norm();
-        let sigma = axial.abs() / sec.area + bending * sec.cz / sec.iy;
-        let tau = torsion.abs() * sec.torsion_radius / sec.torsion_constant;
-        let vm = (sigma * sigma + 3.0 * tau * tau).sqrt();
+        let s = p.length * k as f64 / STATIONS as f64;
+        let vm = von_mises_at(p, sec, e, d, s);
         if vm > best.0 {
             best = (vm, s);
         }

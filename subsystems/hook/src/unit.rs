@@ -18,8 +18,9 @@
 
 use crate::dynamics::{Drive, Evaluation, Joints, contact_law, evaluate};
 use crate::params::HookParams;
-use crate::ports::{HookPorts, declare_outputs, declare_params, read_params};
-use crate::stress::{peak_von_mises, section};
+use crate::ports::{HookPorts, Level, read_params};
+use crate::regions::{region_at, region_code, station_fraction};
+use crate::stress::{peak_von_mises, section, von_mises_at};
 use nalgebra::{Quaternion, UnitQuaternion, Vector3};
 use serde::{Deserialize, Serialize};
 use tailhook_interfaces::{RealRef, StepIo, Unit, UnitError, UnitInfo, Values, VariableTable};
@@ -38,7 +39,12 @@ pub struct HookRigid {
     peak_location: f64,
 }
 
-fn read_drive(p: &HookPorts, t: f64, value: impl Fn(RealRef) -> f64, rate: impl Fn(RealRef) -> f64) -> Drive {
+pub(crate) fn read_drive(
+    p: &HookPorts,
+    t: f64,
+    value: impl Fn(RealRef) -> f64,
+    rate: impl Fn(RealRef) -> f64,
+) -> Drive {
     let vec = |r: &[RealRef; 3], f: &dyn Fn(RealRef) -> f64| Vector3::new(f(r[0]), f(r[1]), f(r[2]));
     let n = &p.pivot;
     let q = n.q.map(&value);
@@ -55,7 +61,7 @@ fn read_drive(p: &HookPorts, t: f64, value: impl Fn(RealRef) -> f64, rate: impl 
     }
 }
 
-fn drive_at(p: &HookPorts, io: &StepIo<'_>, tau: f64) -> Drive {
+pub(crate) fn drive_at(p: &HookPorts, io: &StepIo<'_>, tau: f64) -> Drive {
     let rate = |r: RealRef| {
         let [_, d1, d2] = io.input_polynomial(r);
         d1 + tau * d2
@@ -63,7 +69,7 @@ fn drive_at(p: &HookPorts, io: &StepIo<'_>, tau: f64) -> Drive {
     read_drive(p, io.t + tau, |r| io.input_at(r, tau), rate)
 }
 
-fn check_drive(d: &Drive, when: &str) -> Result<(), UnitError> {
+pub(crate) fn check_drive(d: &Drive, when: &str) -> Result<(), UnitError> {
     let parts = [d.r, d.v, d.w, d.acc, d.alpha, d.f_head, d.m_head];
     if !d.q.coords.iter().all(|c| c.is_finite()) || !parts.iter().all(|x| x.iter().all(|c| c.is_finite())) {
         return Err(UnitError::new(format!("hook-rigid: non-finite pivot or head input {when}")));
@@ -123,7 +129,8 @@ impl HookRigid {
         values.set_real(o.joint_spring_energy, e.joint_spring_energy);
         values.set_real(o.total_energy, kinetic + potential + gas + e.contact.elastic_energy + e.joint_spring_energy);
         values.set_real(o.energy_dissipated, self.dissipated);
-        let (vm, at) = peak_von_mises(p, &section(p), e, d);
+        let sec = section(p);
+        let (vm, at) = peak_von_mises(p, &sec, e, d);
         if vm > self.peak_stress {
             self.peak_stress = vm;
             self.peak_location = at;
@@ -131,6 +138,15 @@ impl HookRigid {
         values.set_real(o.max_von_mises, vm);
         values.set_real(o.max_von_mises_so_far, self.peak_stress);
         values.set_real(o.max_von_mises_location, self.peak_location);
+        let region = |at: f64, vm: f64| if vm > 0.0 { region_code(region_at(&p.head, p.length - at)) } else { 0.0 };
+        values.set_real(o.max_von_mises_region, region(at, vm));
+        values.set_real(o.max_von_mises_so_far_region, region(self.peak_location, self.peak_stress));
+        for (k, r) in o.von_mises_along.iter().enumerate() {
+            values.set_real(*r, von_mises_at(p, &sec, e, d, station_fraction(k) * p.length));
+        }
+        values.set_real(o.strain_energy, 0.0);
+        values.set_real(o.deck_travel, e.tip.x - p.deck_velocity[0] * d.t);
+        values.set_real(o.effective_mass, p.effective_tip_mass());
         // Nodes: the load on the fuselage, the head frame's kinematics.
         values.set_vec3(&ports.pivot.f, e.pivot_force.into());
         values.set_vec3(&ports.pivot.m, e.pivot_moment.into());
@@ -159,15 +175,7 @@ impl Unit for HookRigid {
     };
 
     fn declare(table: &mut VariableTable) -> HookPorts {
-        let params = declare_params(table);
-        let pivot = table.node_load("pivot", "hook pivot on the fuselage assembly");
-        let head = table.node_motion("head", "hook head frame at the hook point");
-        // The head kinematics follow the pivot's directly (the hook is rigid);
-        // like gear-oleo, the pivot load's direct dependence on the head load
-        // is not declared, so the master's order stays fuselage -> hook -> cable.
-        table.kinematics_feedthrough(&pivot, &head);
-        let outputs = declare_outputs(table);
-        HookPorts { params, pivot, head, outputs }
+        HookPorts::declare(table, Level::Rigid)
     }
 
     fn initialize(ports: &HookPorts, values: &mut Values, start_time: f64) -> Result<Self, UnitError> {

@@ -1,0 +1,151 @@
+//! Parameters of `hook-fe` beyond the ones both levels share: the mesh and
+//! the head's sections.
+//!
+//! The hook's centreline is straight from the pivot to the hook point, as
+//! for `hook-rigid`. The stretches of the head geometry's first three
+//! capsules (head, groove, head-shank junction, measured from the hook point)
+//! get their own solid sections; the rest is the shank tube of the shared
+//! parameters `section_outer_diameter` and `section_wall_thickness`.
+//! Dimensions are engineering estimates [E] for an X-47B-class hook point
+//! (a forged steel head about 60-85 mm across); the groove is the throat
+//! cut that the pendant sits in, hence the smallest section.
+
+use serde::{Deserialize, Serialize};
+use tailhook_interfaces::{IntegerRef, RealRef, UnitError, Values, VariableTable};
+
+/// The FE level's own parameters, SI units.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct FeParams {
+    /// Steel density, kg/m^3. Default 7850 [P/S].
+    pub density: f64,
+    /// Elements along the shank (pivot to the junction). Default 12 [E]:
+    /// about 0.11 m elements, four times the tube's radius of gyration.
+    pub shank_elements: i32,
+    /// Elements per head region (head, groove, junction). Default 1 [E].
+    pub head_elements: i32,
+    /// Solid rectangular head: width (hook y, lateral) and height (hook z), m.
+    /// Defaults 0.06 and 0.07 [E].
+    pub head_width: f64,
+    pub head_height: f64,
+    /// Solid rectangular groove (throat): width and height, m. Defaults 0.06
+    /// and 0.05 [E].
+    pub groove_width: f64,
+    pub groove_height: f64,
+    /// Solid round head-shank junction diameter, m. Default 0.085 [E].
+    pub junction_diameter: f64,
+    /// Structural damping alpha, 1/s: a viscous force -alpha m_i (v_i -
+    /// v_rigid,i) on each node's velocity relative to the rigid motion of the
+    /// joint part (so swinging and flying are not damped), reacted on the
+    /// joint part so it is internal. Damping ratio alpha / (2 omega) in a
+    /// mode of circular frequency omega: default 60 [E] gives 5 % at 100 Hz
+    /// and 1 % at 500 Hz, steel-structure values; without it the mesh rings
+    /// for seconds after an impact.
+    pub structural_damping: f64,
+}
+
+impl Default for FeParams {
+    fn default() -> Self {
+        Self {
+            density: 7850.0,
+            shank_elements: 12,
+            head_elements: 1,
+            head_width: 0.06,
+            head_height: 0.07,
+            groove_width: 0.06,
+            groove_height: 0.05,
+            junction_diameter: 0.085,
+            structural_damping: 60.0,
+        }
+    }
+}
+
+impl FeParams {
+    /// Refuses the first non-physical value, naming it.
+    pub fn validate(&self) -> Result<(), UnitError> {
+        let positive = |name: &str, x: f64, unit: &str| {
+            if x.is_finite() && x > 0.0 {
+                Ok(())
+            } else {
+                Err(UnitError::parameter(name, x, &format!("a finite value > 0 ({unit})")))
+            }
+        };
+        positive("density", self.density, "kg/m3")?;
+        for (name, n) in [("shank_elements", self.shank_elements), ("head_elements", self.head_elements)] {
+            if !(1..=1000).contains(&n) {
+                return Err(UnitError::parameter(name, n, "an element count from 1 to 1000"));
+            }
+        }
+        positive("head_width", self.head_width, "m")?;
+        positive("head_height", self.head_height, "m")?;
+        positive("groove_width", self.groove_width, "m")?;
+        positive("groove_height", self.groove_height, "m")?;
+        positive("junction_diameter", self.junction_diameter, "m")?;
+        if !(self.structural_damping.is_finite() && self.structural_damping >= 0.0) {
+            return Err(UnitError::parameter(
+                "structural_damping",
+                self.structural_damping,
+                "a finite value >= 0 (1/s)",
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// Parameter handles.
+#[derive(Debug, Clone)]
+pub struct FePorts {
+    density: RealRef,
+    shank_elements: IntegerRef,
+    head_elements: IntegerRef,
+    head_width: RealRef,
+    head_height: RealRef,
+    groove_width: RealRef,
+    groove_height: RealRef,
+    junction_diameter: RealRef,
+    structural_damping: RealRef,
+}
+
+impl FePorts {
+    pub fn declare(t: &mut VariableTable) -> Self {
+        let d = FeParams::default();
+        Self {
+            density: t.parameter("density", d.density, "kg/m3", "steel density"),
+            shank_elements: t.integer_parameter("shank_elements", d.shank_elements, "beam elements along the shank"),
+            head_elements: t.integer_parameter(
+                "head_elements",
+                d.head_elements,
+                "beam elements per head region (head, groove, junction)",
+            ),
+            head_width: t.parameter("head_width", d.head_width, "m", "solid head section width (hook y)"),
+            head_height: t.parameter("head_height", d.head_height, "m", "solid head section height (hook z)"),
+            groove_width: t.parameter("groove_width", d.groove_width, "m", "groove (throat) section width"),
+            groove_height: t.parameter("groove_height", d.groove_height, "m", "groove (throat) section height"),
+            junction_diameter: t.parameter(
+                "junction_diameter",
+                d.junction_diameter,
+                "m",
+                "solid round head-shank junction diameter",
+            ),
+            structural_damping: t.parameter(
+                "structural_damping",
+                d.structural_damping,
+                "1/s",
+                "damping of the motion relative to the joint part, ratio alpha / (2 omega)",
+            ),
+        }
+    }
+
+    pub fn read(&self, v: &Values) -> FeParams {
+        FeParams {
+            density: v.real(self.density),
+            shank_elements: v.integer(self.shank_elements),
+            head_elements: v.integer(self.head_elements),
+            head_width: v.real(self.head_width),
+            head_height: v.real(self.head_height),
+            groove_width: v.real(self.groove_width),
+            groove_height: v.real(self.groove_height),
+            junction_diameter: v.real(self.junction_diameter),
+            structural_damping: v.real(self.structural_damping),
+        }
+    }
+}

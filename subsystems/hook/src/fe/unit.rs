@@ -1,0 +1,535 @@
+//! The `hook-fe` unit: the beam mesh of [`super::mesh`] on the joint part of
+//! [`super::joint`], integrated by the explicit central difference of
+//! tailhook-mechanics with its own stable (CFL) sub-step.
+//!
+//! A sub-step from t_n runs these stages, each load in its own term so the
+//! energy ledger can see it:
+//!
+//! 1. `place_root`: node 0 at the pivot, turned by the joints;
+//! 2. `elements`: beam loads, strain energy and the stress peak;
+//! 3. `gravity`;
+//! 4. `deck`: the hook-point node against the (moving) deck, seed eq. 2-6,
+//!    with the damping's mass the hook's effective mass at the point,
+//!    I_pitch / L^2, as `hook-rigid` uses, so both levels have the same law;
+//! 5. `damper`: the hold-down damper bar between the fuselage point A and the
+//!    attachment node (offset along the node's z axis);
+//! 6. `head`: the cable's load, its force split linearly between the two
+//!    nodes around the contact point (`head.contact_point`, head frame) and
+//!    the rest of its moment about the hook point as a couple, so the
+//!    resultant force and moment are the cable's exactly;
+//! 7. `joints`: the joint rates and the pivot load;
+//! 8. `advance`: the central difference, then node 0 placed at t_{n+1}.
+//!
+//! Viscous loads at t_n use the centred-velocity prediction of the
+//! integrator. The pivot load and the contact force outputs are means over the macro step's
+//! sub-steps (impulse over step), so the fuselage receives the momentum the
+//! hook exchanged, not a sample of a load that rings at the mesh's
+//! frequencies.
+
+use super::joint::{advance_rate, bias, joint_torque};
+use super::mesh::{HookMesh, build};
+use super::params::{FeParams, FePorts};
+use crate::dynamics::{Drive, contact_law};
+use crate::kinematics::HookFrame;
+use crate::params::HookParams;
+use crate::ports::{HookPorts, Level, read_params};
+use crate::regions::{region_code, station_fraction};
+use crate::unit::{check_drive, drive_at, read_drive};
+use nalgebra::Vector3;
+use serde::{Deserialize, Serialize};
+use tailhook_interfaces::{RealRef, StepIo, Unit, UnitError, UnitInfo, Values, VariableTable};
+use tailhook_mechanics::central_difference::{
+    CentralDifference, SAFETY_FACTOR, kinetic_energy, spring_step, stable_step,
+};
+use tailhook_mechanics::contact::{ContactForce, ContactPoint, PenaltyContact, TangentialState};
+use tailhook_mechanics::{NodalLoad, NodalMass, NodeState};
+
+/// Ports of `hook-fe`: the shared ones plus the mesh parameters and outputs.
+#[derive(Debug, Clone)]
+pub struct HookFePorts {
+    pub common: HookPorts,
+    fe: FePorts,
+    mass: RealRef,
+    cg_distance: RealRef,
+    inertia_pitch: RealRef,
+    stable_step: RealRef,
+    substeps: RealRef,
+    element_count: RealRef,
+}
+
+/// What a sub-step passes to the outputs.
+#[derive(Debug, Clone, Copy, Default, Serialize, Deserialize)]
+struct Exchange {
+    /// Load on the fuselage at the pivot, D, N and N.m about the pivot.
+    pivot_force: Vector3<f64>,
+    pivot_moment: Vector3<f64>,
+    contact_force: Vector3<f64>,
+    contact_normal: f64,
+    contact_elastic: f64,
+    gap: f64,
+    damper_length: f64,
+    damper_force: f64,
+    damper_pressure: f64,
+    damper_compression: f64,
+    peak_stress: f64,
+    peak_element: usize,
+}
+
+/// The FE hook unit.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct HookFe {
+    params: HookParams,
+    fe: FeParams,
+    law: PenaltyContact,
+    mesh: HookMesh,
+    /// Masses as the integrator sees them: node 0 held (the joints move it).
+    integration_masses: Vec<NodalMass>,
+    nodes: Vec<NodeState>,
+    integrator: CentralDifference,
+    previous_loads: Vec<NodalLoad>,
+    /// Joint angles at t_n and rates at t_{n-1/2}, rad and rad/s.
+    theta: f64,
+    psi: f64,
+    theta_rate: f64,
+    psi_rate: f64,
+    tangential: TangentialState,
+    /// Effective mass at the hook point, I_pitch / L^2, kg.
+    effective_mass: f64,
+    /// The sub-step the mesh allows, s.
+    stable: f64,
+    substeps: usize,
+    dissipated: f64,
+    last: Exchange,
+    peak_stress: f64,
+    peak_location: f64,
+    peak_region: f64,
+}
+
+impl HookFe {
+    fn root_mass(&self) -> NodalMass {
+        self.mesh.masses[0]
+    }
+
+    fn gravity(&self) -> Vector3<f64> {
+        Vector3::new(0.0, 0.0, -self.params.gravity)
+    }
+
+    /// One sub-step of `dt` from drive `d` (t_n) to `d1` (t_{n+1}).
+    fn substep(&mut self, d: &Drive, d1: &Drive, contact_point: &Vector3<f64>, dt: f64) -> Result<Exchange, UnitError> {
+        let p = self.params;
+        let n = self.nodes.len();
+        let tip = n - 1;
+        let g = self.gravity();
+        let mut x = Exchange::default();
+
+        // 1. place_root
+        let frame = HookFrame::new(&d.q, self.theta, self.psi);
+        self.nodes[0].position = d.r;
+        self.nodes[0].orientation = frame.q;
+
+        // 2. elements
+        let mut loads = vec![NodalLoad::default(); n];
+        for (k, b) in self.mesh.beams.iter().enumerate() {
+            let r = b.response(&self.nodes).map_err(|e| UnitError::new(format!("hook-fe: element {k}: {e}")))?;
+            loads[k] += r.on_nodes[0];
+            loads[k + 1] += r.on_nodes[1];
+            let peak = r.peak_stress(&b.section).von_mises;
+            if peak > x.peak_stress {
+                x.peak_stress = peak;
+                x.peak_element = k;
+            }
+        }
+
+        // 3. gravity (node 0's weight goes into the pivot load below)
+        for (l, m) in loads.iter_mut().zip(&self.mesh.masses).skip(1) {
+            l.force += g * m.mass;
+        }
+
+        // 3b. structural damping of the deformation
+        let velocity = |s: &Self, i: usize| {
+            s.integrator.centred_velocity(&s.nodes[i], &s.integration_masses[i], &s.previous_loads[i])
+        };
+        if self.fe.structural_damping > 0.0 {
+            let v: Vec<Vector3<f64>> = (1..n).map(|i| velocity(self, i)[0]).collect();
+            let m = &self.mesh.masses[1..];
+            let x: Vec<Vector3<f64>> = self.nodes[1..].iter().map(|s| s.position).collect();
+            let (f, power) = structural_damping(&x, &v, m, self.fe.structural_damping);
+            for (l, fi) in loads[1..].iter_mut().zip(&f) {
+                l.force += fi;
+            }
+            self.dissipated += power * dt;
+        }
+
+        // 4. deck
+        let [v_tip, _] = velocity(self, tip);
+        let deck_v = Vector3::from(p.deck_velocity);
+        let deck_z = p.deck_height + deck_v.z * d.t;
+        x.gap = self.nodes[tip].position.z - p.tip_radius - deck_z;
+        let point = ContactPoint {
+            gap: x.gap,
+            normal: Vector3::z_axis(),
+            relative_velocity: v_tip - deck_v,
+            mass: self.effective_mass,
+        };
+        let c: ContactForce = self.law.evaluate(&point, dt, &mut self.tangential);
+        loads[tip].force += c.force;
+        self.dissipated += c.friction_work - c.viscous * point.relative_velocity.z * dt;
+        x.contact_force = c.force;
+        x.contact_normal = c.normal;
+        x.contact_elastic = c.elastic_energy;
+
+        // 5. damper
+        let mut damper_on_hook = Vector3::zeros();
+        let mut r_a = Vector3::zeros();
+        let dm = p.damper;
+        if dm.enabled() {
+            r_a = d.q * Vector3::from(dm.attach_body);
+            let b = self.mesh.attach_node;
+            let offset = self.nodes[b].orientation * Vector3::new(0.0, 0.0, dm.attach_offset);
+            let bar = self.nodes[b].position + offset - (d.r + r_a);
+            x.damper_length = bar.norm();
+            let dir = bar / x.damper_length;
+            let [v_b, w_b] = velocity(self, b);
+            let v_rel = v_b + w_b.cross(&offset) - (d.v + d.w.cross(&r_a));
+            let rate = -dir.dot(&v_rel);
+            x.damper_compression = dm.length_at(dm.theta_0) - x.damper_length;
+            let f = dm.force(x.damper_compression, rate);
+            damper_on_hook = dir * (f.gas + f.orifice);
+            loads[b].force += damper_on_hook;
+            loads[b].moment += offset.cross(&damper_on_hook);
+            self.dissipated += f.orifice * rate * dt;
+            x.damper_force = f.gas + f.orifice;
+            x.damper_pressure = f.pressure;
+        }
+
+        // 6. head
+        if d.f_head != Vector3::zeros() || d.m_head != Vector3::zeros() {
+            let (k, frac) = self.mesh.locate(p.length - contact_point.x);
+            let r_tip = self.nodes[tip].position;
+            let (fa, fb) = (d.f_head * (1.0 - frac), d.f_head * frac);
+            loads[k].force += fa;
+            loads[k + 1].force += fb;
+            let applied = (self.nodes[k].position - r_tip).cross(&fa) + (self.nodes[k + 1].position - r_tip).cross(&fb);
+            loads[if frac < 0.5 { k } else { k + 1 }].moment += d.m_head - applied;
+        }
+
+        // 7. joints
+        let root = self.root_mass();
+        let h = 0.5 * (self.integrator.previous_step + dt);
+        let (u1, u2) = (frame.u1, frame.u2);
+        let b0 = bias(&d.alpha, &d.w, &u1, &u2, self.theta_rate, self.psi_rate);
+        let m0 = loads[0].moment;
+        let (q1, c1, _) =
+            joint_torque(self.theta, p.theta_min, p.theta_max, p.stop_stiffness, p.stop_damping, 0.0, 0.0);
+        let (q2, c2, _) = joint_torque(
+            self.psi,
+            -p.psi_max,
+            p.psi_max,
+            p.stop_stiffness,
+            p.stop_damping,
+            p.lateral_stiffness,
+            p.lateral_damping,
+        );
+        let i0 = root.rotary_inertia;
+        let theta_acc = (u1.dot(&m0) + q1) / i0 - u1.dot(&b0);
+        let psi_acc = (u2.dot(&m0) + q2) / i0 - u2.dot(&b0);
+        let theta_rate = advance_rate(self.theta_rate, theta_acc, c1 / i0, h);
+        let psi_rate = advance_rate(self.psi_rate, psi_acc, c2 / i0, h);
+        self.dissipated += (c1 * theta_rate * theta_rate + c2 * psi_rate * psi_rate) * h;
+        let alpha0 = b0 + u1 * ((theta_rate - self.theta_rate) / h) + u2 * ((psi_rate - self.psi_rate) / h);
+        let m_joint = alpha0 * i0 - m0;
+        let f_joint = (d.acc - g) * root.mass - loads[0].force;
+        x.pivot_force = -f_joint - damper_on_hook;
+        x.pivot_moment = -m_joint - r_a.cross(&damper_on_hook);
+        self.theta_rate = theta_rate;
+        self.psi_rate = psi_rate;
+
+        // 8. advance
+        self.integrator.step(dt, &mut self.nodes, &self.integration_masses, &loads);
+        self.theta += dt * theta_rate;
+        self.psi += dt * psi_rate;
+        let f1 = HookFrame::new(&d1.q, self.theta, self.psi);
+        let r0 = &mut self.nodes[0];
+        r0.velocity = (d1.r - d.r) / dt;
+        r0.position = d1.r;
+        r0.orientation = f1.q;
+        r0.angular_velocity = (d.w + d1.w) * 0.5 + f1.u1 * theta_rate + f1.u2 * psi_rate;
+        self.previous_loads = loads;
+        Ok(x)
+    }
+
+    /// Writes every output at the current state with drive `d` (t_{n+1}).
+    fn write_outputs(&self, ports: &HookFePorts, values: &mut Values, d: &Drive) -> Result<(), UnitError> {
+        let p = &self.params;
+        let o = &ports.common.outputs;
+        let x = &self.last;
+        let tip = self.nodes.len() - 1;
+        let t = &self.nodes[tip];
+        values.set_real(o.theta, self.theta);
+        values.set_real(o.theta_rate, self.theta_rate);
+        values.set_real(o.psi, self.psi);
+        values.set_real(o.psi_rate, self.psi_rate);
+        values.set_vec3(&o.tip, t.position.into());
+        let deck_z = p.deck_height + p.deck_velocity[2] * d.t;
+        let gap = t.position.z - p.tip_radius - deck_z;
+        values.set_real(o.tip_height, gap);
+        values.set_real(o.damper_length, x.damper_length);
+        values.set_real(o.damper_force, x.damper_force);
+        values.set_real(o.damper_gas_pressure, x.damper_pressure);
+        values.set_vec3(&o.contact_force, x.contact_force.into());
+        values.set_real(o.contact_normal_force, x.contact_normal);
+        values.set_real(o.in_contact, if x.gap < 0.0 { 1.0 } else { 0.0 });
+
+        // Energies at the current state (velocities at the last half step).
+        let root = self.root_mass();
+        let r0 = &self.nodes[0];
+        let kinetic = kinetic_energy(&self.nodes, &self.integration_masses)
+            + 0.5 * root.mass * r0.velocity.norm_squared()
+            + 0.5 * root.rotary_inertia * r0.angular_velocity.norm_squared();
+        let potential: f64 =
+            self.nodes.iter().zip(&self.mesh.masses).map(|(n, m)| m.mass * p.gravity * n.position.z).sum();
+        let mut strain = 0.0;
+        let mut ends = Vec::with_capacity(self.mesh.beams.len());
+        let mut now = (0.0, 0usize);
+        for (k, b) in self.mesh.beams.iter().enumerate() {
+            let r = b.response(&self.nodes).map_err(|e| UnitError::new(format!("hook-fe: element {k}: {e}")))?;
+            strain += r.strain_energy;
+            let pair = [r.stress_at_end(&b.section, 0).von_mises, r.stress_at_end(&b.section, 1).von_mises];
+            let peak = pair[0].max(pair[1]);
+            if peak > now.0 {
+                now = (peak, k);
+            }
+            ends.push(pair);
+        }
+        let gas = p.damper.gas_energy(x.damper_compression);
+        let joints = joint_torque(self.theta, p.theta_min, p.theta_max, p.stop_stiffness, 0.0, 0.0, 0.0).2
+            + joint_torque(self.psi, -p.psi_max, p.psi_max, p.stop_stiffness, 0.0, p.lateral_stiffness, 0.0).2;
+        values.set_real(o.kinetic_energy, kinetic);
+        values.set_real(o.potential_energy, potential);
+        values.set_real(o.damper_gas_energy, gas);
+        values.set_real(o.contact_elastic_energy, x.contact_elastic);
+        values.set_real(o.joint_spring_energy, joints);
+        values.set_real(o.strain_energy, strain);
+        values.set_real(o.total_energy, kinetic + potential + gas + x.contact_elastic + joints + strain);
+        values.set_real(o.energy_dissipated, self.dissipated);
+
+        // Stress: the peak over the macro step's sub-steps, the run's peak,
+        // and the stations (interpolated between element ends).
+        let (step_peak, step_element) = if x.peak_stress > now.0 { (x.peak_stress, x.peak_element) } else { now };
+        values.set_real(o.max_von_mises, step_peak);
+        values.set_real(o.max_von_mises_so_far, self.peak_stress);
+        values.set_real(o.max_von_mises_location, self.peak_location);
+        let code = |v: f64, k: usize| if v > 0.0 { region_code(self.mesh.regions[k]) } else { 0.0 };
+        values.set_real(o.max_von_mises_region, code(step_peak, step_element));
+        values.set_real(o.max_von_mises_so_far_region, self.peak_region);
+        for (k, r) in o.von_mises_along.iter().enumerate() {
+            let (e, frac) = self.mesh.locate(station_fraction(k) * p.length);
+            values.set_real(*r, ends[e][0] * (1.0 - frac) + ends[e][1] * frac);
+        }
+        values.set_real(o.deck_travel, t.position.x - p.deck_velocity[0] * d.t);
+        values.set_real(o.effective_mass, self.effective_mass);
+
+        // Nodes.
+        let c = &ports.common;
+        values.set_vec3(&c.pivot.f, x.pivot_force.into());
+        values.set_vec3(&c.pivot.m, x.pivot_moment.into());
+        values.set_vec3(&c.head.r, t.position.into());
+        let q = t.orientation;
+        for (i, v) in [q.w, q.i, q.j, q.k].into_iter().enumerate() {
+            values.set_real(c.head.q[i], v);
+        }
+        values.set_vec3(&c.head.v, t.velocity.into());
+        values.set_vec3(&c.head.w, t.angular_velocity.into());
+
+        let mp = self.mesh.mass_properties();
+        values.set_real(ports.mass, mp.mass);
+        values.set_real(ports.cg_distance, mp.cg_distance);
+        values.set_real(ports.inertia_pitch, mp.inertia);
+        values.set_real(ports.stable_step, self.stable);
+        values.set_real(ports.substeps, self.substeps as f64);
+        values.set_real(ports.element_count, self.mesh.beams.len() as f64);
+        Ok(())
+    }
+}
+
+/// Forces -alpha m_i (v_i - v_rigid(x_i)) on nodes at `x` with velocities
+/// `v` and masses `m`, v_rigid the rigid motion with the nodes' linear and
+/// angular momentum (v_cm + omega x (x - x_cm), I omega = H about the centre
+/// of mass), and the power they dissipate (W, >= 0). Zero resultant force
+/// and moment by construction: the damping is internal, and a rigid motion
+/// (swinging, flying) is not damped. The inertia of a straight chain is
+/// singular about its axis, where the nodes' velocities carry no rotation,
+/// so that axis is regularized by 1e-9 of the trace.
+fn structural_damping(x: &[Vector3<f64>], v: &[Vector3<f64>], m: &[NodalMass], alpha: f64) -> (Vec<Vector3<f64>>, f64) {
+    let total: f64 = m.iter().map(|m| m.mass).sum();
+    let cm = x.iter().zip(m).map(|(x, m)| x * m.mass).sum::<Vector3<f64>>() / total;
+    let v_cm = v.iter().zip(m).map(|(v, m)| v * m.mass).sum::<Vector3<f64>>() / total;
+    let mut inertia = nalgebra::Matrix3::zeros();
+    let mut h = Vector3::zeros();
+    for ((x, v), m) in x.iter().zip(v).zip(m) {
+        let r = x - cm;
+        inertia += (nalgebra::Matrix3::identity() * r.norm_squared() - r * r.transpose()) * m.mass;
+        h += r.cross(&(v - v_cm)) * m.mass;
+    }
+    inertia += nalgebra::Matrix3::identity() * (1e-9 * inertia.trace());
+    let omega = inertia.lu().solve(&h).unwrap_or_else(Vector3::zeros);
+    let mut power = 0.0;
+    let f = x
+        .iter()
+        .zip(v)
+        .zip(m)
+        .map(|((x, v), m)| {
+            let slip = v - (v_cm + omega.cross(&(x - cm)));
+            power += alpha * m.mass * slip.norm_squared();
+            slip * (-alpha * m.mass)
+        })
+        .collect();
+    (f, power)
+}
+
+fn contact_point(ports: &HookPorts, value: impl Fn(RealRef) -> f64) -> Vector3<f64> {
+    let c = &ports.head_contact_point;
+    Vector3::new(value(c[0]), value(c[1]), value(c[2]))
+}
+
+impl Unit for HookFe {
+    type Ports = HookFePorts;
+
+    const INFO: UnitInfo = UnitInfo {
+        name: "hook-fe",
+        model_identifier: "hook_fe",
+        description: "FE arresting hook: co-rotational steel beams on two revolute joints at the pivot, hold-down and lateral dampers, hook-deck penalty contact, element von Mises stress",
+        can_interpolate_inputs: true,
+        max_output_derivative_order: 0,
+        default_stop_time: 1.0,
+        default_step_size: 1e-4,
+    };
+
+    fn declare(table: &mut VariableTable) -> HookFePorts {
+        let common = HookPorts::declare(table, Level::Fe);
+        let fe = FePorts::declare(table);
+        HookFePorts {
+            common,
+            fe,
+            mass: table.output("mass", "kg", "hook mass from the mesh"),
+            cg_distance: table.output("cg_distance", "m", "pivot to centre of mass, from the mesh"),
+            inertia_pitch: table.output("inertia_pitch", "kg.m2", "moment of inertia about the pivot, from the mesh"),
+            stable_step: table.output("stable_step", "s", "the sub-step the mesh and contact allow (CFL)"),
+            substeps: table.output("substeps", "1", "sub-steps in the last macro step"),
+            element_count: table.output("element_count", "1", "beam elements in the mesh"),
+        }
+    }
+
+    fn initialize(ports: &HookFePorts, values: &mut Values, start_time: f64) -> Result<Self, UnitError> {
+        let mut params = read_params(&ports.common.params, values);
+        params.validate_mechanism()?;
+        let fe = ports.fe.read(values);
+        fe.validate()?;
+        let d = read_drive(&ports.common, start_time, |r| values.real(r), |_| 0.0);
+        check_drive(&d, "at initialization")?;
+        let frame = HookFrame::new(&d.q, params.initial_theta, params.initial_psi);
+        let omega = frame.omega(&d.w, params.initial_theta_rate, params.initial_psi_rate);
+        let (mesh, nodes) = build(&params, &fe, &frame, &d.r, &d.v, &omega)?;
+        let mp = mesh.mass_properties();
+        params.mass = mp.mass;
+        params.cg_distance = mp.cg_distance;
+        params.inertia_pitch = mp.inertia;
+        params.inertia_yaw = mp.inertia;
+        let law = contact_law(&params);
+        law.validate().map_err(|m| UnitError::new(format!("hook-fe: {m}")))?;
+        let effective_mass = params.effective_tip_mass();
+        let tip = nodes.len() - 1;
+        let root = mesh.masses[0];
+        let mut stable = stable_step(&mesh.beams);
+        stable = stable.min(SAFETY_FACTOR * spring_step(law.max_stiffness(params.tip_radius), mesh.masses[tip].mass));
+        for k in [params.stop_stiffness, params.lateral_stiffness] {
+            if k > 0.0 {
+                stable = stable.min(SAFETY_FACTOR * spring_step(k, root.rotary_inertia));
+            }
+        }
+        let mut integration_masses = mesh.masses.clone();
+        integration_masses[0] = NodalMass::FIXED;
+        let n = nodes.len();
+        let mut unit = Self {
+            params,
+            fe,
+            law,
+            mesh,
+            integration_masses,
+            nodes,
+            integrator: CentralDifference::new(start_time, 0.0),
+            previous_loads: vec![NodalLoad::default(); n],
+            theta: params.initial_theta,
+            psi: params.initial_psi,
+            theta_rate: params.initial_theta_rate,
+            psi_rate: params.initial_psi_rate,
+            tangential: TangentialState::default(),
+            effective_mass,
+            stable,
+            substeps: 0,
+            dissipated: 0.0,
+            last: Exchange::default(),
+            peak_stress: 0.0,
+            peak_location: 0.0,
+            peak_region: 0.0,
+        };
+        // The outputs at t0 from a sub-step's load assembly on a scratch copy.
+        let mut scratch = unit.clone();
+        let cp = contact_point(&ports.common, |r| values.real(r));
+        unit.last = scratch.substep(&d, &d, &cp, 1e-12)?;
+        unit.write_outputs(ports, values, &d)?;
+        Ok(unit)
+    }
+
+    fn step(&mut self, ports: &HookFePorts, io: &mut StepIo<'_>) -> Result<(), UnitError> {
+        if !(io.h.is_finite() && io.h > 0.0) {
+            return Err(UnitError::new(format!("hook-fe: step size {} is not positive", io.h)));
+        }
+        let n = (io.h / self.stable).ceil().max(1.0) as usize;
+        let dt = io.h / n as f64;
+        let c = &ports.common;
+        let mut mean = (Vector3::zeros(), Vector3::zeros());
+        let mut contact_mean = (Vector3::zeros(), 0.0);
+        let mut peak = (0.0, 0usize);
+        let mut d0 = drive_at(c, io, 0.0);
+        let mut last = Exchange::default();
+        for k in 0..n {
+            let tau = k as f64 * dt;
+            let d1 = drive_at(c, io, tau + dt);
+            check_drive(&d0, "in the step")?;
+            let cp = contact_point(c, |r| io.input_at(r, tau));
+            let x = self.substep(&d0, &d1, &cp, dt)?;
+            if !self.nodes.iter().all(|s| s.position.iter().chain(s.velocity.iter()).all(|v| v.is_finite())) {
+                return Err(UnitError::new(format!(
+                    "hook-fe: non-finite node state at t = {} (sub-step {dt:.3e} s, stable step {:.3e} s)",
+                    io.t + tau + dt,
+                    self.stable
+                )));
+            }
+            mean.0 += x.pivot_force / n as f64;
+            mean.1 += x.pivot_moment / n as f64;
+            contact_mean.0 += x.contact_force / n as f64;
+            contact_mean.1 += x.contact_normal / n as f64;
+            if x.peak_stress > peak.0 {
+                peak = (x.peak_stress, x.peak_element);
+            }
+            if x.peak_stress > self.peak_stress {
+                self.peak_stress = x.peak_stress;
+                let b = &self.mesh.stations;
+                self.peak_location = 0.5 * (b[x.peak_element] + b[x.peak_element + 1]);
+                self.peak_region = region_code(self.mesh.regions[x.peak_element]);
+            }
+            last = x;
+            d0 = d1;
+        }
+        last.pivot_force = mean.0;
+        last.pivot_moment = mean.1;
+        last.contact_force = contact_mean.0;
+        last.contact_normal = contact_mean.1;
+        last.peak_stress = peak.0;
+        last.peak_element = peak.1;
+        self.last = last;
+        self.substeps = n;
+        self.write_outputs(ports, io.values, &d0)
+    }
+}

@@ -1,0 +1,50 @@
+//! Where along the hook a stress peak is: the named regions of the head
+//! geometry and the fixed stations both levels report the stress at.
+//!
+//! A region is the stretch of the hook that one capsule of the head chain
+//! covers along the head frame's x axis (distance from the hook point
+//! towards the pivot); past the last capsule the hook is shank. The codes
+//! written to the `*_region` outputs are 1-based indices into
+//! [`HEAD_REGIONS`] (0: no stress yet).
+
+use tailhook_interfaces::contact_geometry::{HEAD_REGIONS, HeadGeometry};
+
+/// Stations along the hook with a `von_mises_along[k]` output.
+pub const STRESS_STATIONS: usize = 16;
+
+/// Station k (0-based) as a fraction of the pivot-to-hook-point length:
+/// the midpoints of 16 equal stretches, so the pivot and the free hook point
+/// (zero moment) are not sampled.
+pub fn station_fraction(k: usize) -> f64 {
+    (k as f64 + 0.5) / STRESS_STATIONS as f64
+}
+
+/// The region (0-based index into [`HEAD_REGIONS`]) at `from_tip` metres
+/// from the hook point along the hook.
+pub fn region_at(head: &HeadGeometry, from_tip: f64) -> usize {
+    let shank = HEAD_REGIONS.len() - 1;
+    head.capsules
+        .iter()
+        .position(|c| {
+            let (lo, hi) = (c.a[0].min(c.b[0]), c.a[0].max(c.b[0]));
+            from_tip >= lo && from_tip <= hi
+        })
+        .unwrap_or(shank)
+}
+
+/// The output code of region index `i`: i + 1.
+pub fn region_code(i: usize) -> f64 {
+    (i + 1) as f64
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn default_head_regions_in_order_from_the_hook_point() {
+        let g = HeadGeometry::default();
+        let names: Vec<&str> = [0.01, 0.1, 0.2, 0.5, 1.4].iter().map(|d| HEAD_REGIONS[region_at(&g, *d)]).collect();
+        assert_eq!(names, ["head", "groove", "head-shank junction", "shank", "shank"]);
+    }
+}
