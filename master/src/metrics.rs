@@ -22,9 +22,16 @@ struct Metric {
     time: f64,
     /// For descent-after: the signal's value at the trigger.
     start: Option<f64>,
-    /// For local-maxima: the last two values and the maxima found.
+    /// For local-maxima: the last two values and the maxima found (for
+    /// interval-changes: the changes found).
     previous: [f64; 2],
     maxima: Vec<f64>,
+    /// For interval-changes: whether the `when` signal has been above the
+    /// threshold, and the signal's value when the open interval began.
+    armed: bool,
+    interval_start: Option<f64>,
+    /// For label: the names of the codes.
+    labels: Vec<String>,
     seen: bool,
 }
 
@@ -40,7 +47,7 @@ impl Metrics {
         let mut items = Vec::new();
         let mut names = std::collections::HashSet::new();
         for (i, spec) in scenario.spec.metrics.iter().enumerate() {
-            let MetricSpec { name, kind, signal, reference: rs, from_time, threshold, when } = spec;
+            let MetricSpec { name, kind, signal, reference: rs, from_time, threshold, when, labels } = spec;
             let key = format!("metrics[{i}]");
             let err = |k: &str, m: String| ScenarioError::at(file, format!("{key}.{k}"), m);
             if !names.insert(name.clone()) {
@@ -66,13 +73,23 @@ impl Metrics {
                 (_, Some(_)) => return Err(err("reference", "only max-abs-error takes a reference".into())),
                 (_, None) => None,
             };
-            let needs_threshold =
-                matches!(kind, MetricKind::FirstTimeAbove | MetricKind::DescentAfter | MetricKind::LocalMaxima);
+            let needs_threshold = matches!(
+                kind,
+                MetricKind::FirstTimeAbove
+                    | MetricKind::DescentAfter
+                    | MetricKind::LocalMaxima
+                    | MetricKind::IntervalChanges
+                    | MetricKind::IntervalMaxima
+            );
             let threshold = match (needs_threshold, threshold) {
                 (true, Some(t)) => *t,
                 (true, None) => return Err(err("threshold", "this kind needs a threshold".into())),
                 (false, Some(_)) => {
-                    return Err(err("threshold", "only first-time-above and descent-after take a threshold".into()));
+                    return Err(err(
+                        "threshold",
+                        "only first-time-above, descent-after, local-maxima and interval-changes take a threshold"
+                            .into(),
+                    ));
                 }
                 (false, None) => 0.0,
             };
@@ -83,7 +100,26 @@ impl Metrics {
                 (MetricKind::DescentAfter, _) => {
                     return Err(err("when", "descent-after needs a list of signals".into()));
                 }
-                (_, Some(_)) => return Err(err("when", "only descent-after takes `when`".into())),
+                (MetricKind::IntervalChanges | MetricKind::IntervalMaxima, Some(list)) if list.len() == 1 => {
+                    vec![find("when", &list[0])?]
+                }
+                (MetricKind::IntervalChanges | MetricKind::IntervalMaxima, _) => {
+                    return Err(err("when", "this kind needs exactly one signal, e.g. [\"hook.in_contact\"]".into()));
+                }
+                (_, Some(_)) => {
+                    return Err(err(
+                        "when",
+                        "only descent-after, interval-changes and interval-maxima take `when`".into(),
+                    ));
+                }
+                (_, None) => Vec::new(),
+            };
+            let labels = match (kind, labels) {
+                (MetricKind::Label, Some(l)) if !l.is_empty() => l.clone(),
+                (MetricKind::Label, _) => {
+                    return Err(err("labels", "label needs a non-empty list of names for the codes 1, 2, ...".into()));
+                }
+                (_, Some(_)) => return Err(err("labels", "only label takes `labels`".into())),
                 (_, None) => Vec::new(),
             };
             items.push(Metric {
@@ -99,6 +135,9 @@ impl Metrics {
                 start: None,
                 previous: [f64::NAN; 2],
                 maxima: Vec::new(),
+                armed: false,
+                interval_start: None,
+                labels,
                 seen: false,
             });
         }
@@ -157,6 +196,29 @@ impl Metrics {
                     m.previous = [last, x];
                     m.seen = true;
                 }
+                MetricKind::IntervalChanges | MetricKind::IntervalMaxima => {
+                    let below = out(m.when[0]) < m.threshold;
+                    match (below, m.interval_start) {
+                        (false, Some(start)) => {
+                            let change = m.kind == MetricKind::IntervalChanges;
+                            m.maxima.push(if change { x - start } else { m.value });
+                            m.interval_start = None;
+                        }
+                        (true, None) if m.armed => {
+                            m.interval_start = Some(x);
+                            m.value = x;
+                        }
+                        (true, Some(_)) => m.value = m.value.max(x),
+                        _ => {}
+                    }
+                    m.armed |= !below;
+                    m.seen = true;
+                }
+                MetricKind::Label => {
+                    m.value = x;
+                    m.time = t;
+                    m.seen = x.round() >= 1.0 && (x.round() as usize) <= m.labels.len();
+                }
                 MetricKind::DescentAfter => {
                     if m.start.is_none() && m.when.iter().any(|&s| out(s) > m.threshold) {
                         m.start = Some(x);
@@ -181,7 +243,10 @@ impl Metrics {
                 let v = match m.kind {
                     MetricKind::TimeOfMax => json!(m.time),
                     MetricKind::DescentAfter => json!(m.start.unwrap_or(m.value) - m.value),
-                    MetricKind::LocalMaxima => json!(m.maxima),
+                    MetricKind::LocalMaxima | MetricKind::IntervalChanges | MetricKind::IntervalMaxima => {
+                        json!(m.maxima)
+                    }
+                    MetricKind::Label => json!(m.labels[m.value.round() as usize - 1]),
                     _ => json!(m.value),
                 };
                 (m.name.clone(), v)

@@ -341,9 +341,14 @@ pub struct MetricSpec {
     /// For `first-time-above`, `descent-after` and `local-maxima`.
     #[serde(default)]
     pub threshold: Option<f64>,
-    /// For `descent-after`: the `unit.output` signals that start it.
+    /// For `descent-after`: the `unit.output` signals that start it; for
+    /// `interval-changes`: the one signal whose excursions below `threshold`
+    /// are the intervals.
     #[serde(default)]
     pub when: Option<Vec<String>>,
+    /// For `label`: the names of the codes 1, 2, ... of the signal.
+    #[serde(default)]
+    pub labels: Option<Vec<String>>,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
@@ -368,4 +373,16 @@ pub enum MetricKind {
     /// Every local maximum of the signal above `threshold` (from `from_time`
     /// on), as a list in time order: rebound apexes.
     LocalMaxima,
+    /// For every interval in which the `when` signal is below `threshold`
+    /// after having been above it (a flight between two contacts), the
+    /// signal's change across it, as a list; an interval still open at the
+    /// end is left out. With the hook's `deck_travel`: the rebound spans.
+    IntervalChanges,
+    /// For the same intervals as `interval-changes`, the signal's largest
+    /// value in each: with the hook's `tip_height`, the rebound heights,
+    /// one per flight however the tip vibrates during it.
+    IntervalMaxima,
+    /// The final value of a code signal (1, 2, ...) as its name in
+    /// `labels`; absent while the code is 0 (nothing to name yet).
+    Label,
 }

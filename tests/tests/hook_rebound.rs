@@ -1,0 +1,66 @@
+//! The hook rebound rig of seed section 3 as shipped
+//! (scenarios/validation/hook_rebound_{,fe_}sink_*.toml), run through the
+//! master for both fidelity levels: the rebound heights rise with the sink
+//! speed (seed fig. 12's trend), every metric the issue names is in
+//! summary.json with a physical value, and the two levels tell the same
+//! story within a stated band.
+
+use serde_json::Value;
+use tailhook_tests::{ensure_plugins, workspace_root};
+
+fn run(name: &str) -> serde_json::Map<String, Value> {
+    ensure_plugins();
+    let file = workspace_root().join("scenarios/validation").join(format!("{name}.toml"));
+    let scenario = tailhook_master::scenario::load(&file).unwrap();
+    let out = tempfile::tempdir().unwrap();
+    let opts = tailhook_master::RunOptions { out_dir: out.path().to_path_buf(), ..Default::default() };
+    let outcome = tailhook_master::run(&scenario, &opts).unwrap();
+    assert!(outcome.failure.is_none(), "{name}: {:?}", outcome.failure);
+    outcome.summary["metrics"].as_object().unwrap().clone()
+}
+
+fn list(m: &serde_json::Map<String, Value>, key: &str) -> Vec<f64> {
+    m[key].as_array().unwrap_or_else(|| panic!("{key} is no list")).iter().map(|v| v.as_f64().unwrap()).collect()
+}
+
+/// For each level: first rebound heights rise strictly with sink speed 3.6,
+/// 4.0, 5.0 m/s; each run has several rebounds, decaying, with a first
+/// span shorter than a free flight to the same apex (60 m/s times
+/// 2 sqrt(2 h / g)): the hold-down damper pushes the hook down on top of
+/// gravity, which is what it is for; the damper works, the stress
+/// is positive and its region is named. Between the levels the first
+/// rebound differs by their mass properties and the tip's local impact (the
+/// FE hook is 15 % heavier and its hook-point node meets the deck with its
+/// own 1.3 kg): measured 25-30 % higher for hook-fe, bound 50 %.
+#[test]
+fn rebound_rises_with_sink_speed_for_both_levels() {
+    let mut first = Vec::new();
+    for level in ["", "fe_"] {
+        let mut heights = Vec::new();
+        for sink in ["3.6", "4.0", "5.0"] {
+            let m = run(&format!("hook_rebound_{level}sink_{sink}"));
+            let h = list(&m, "rebound_heights_m");
+            let spans = list(&m, "rebound_spans_m");
+            println!("{level}sink {sink}: heights {h:?} spans {spans:?}");
+            assert!(h.len() >= 3 && h[0] > h[1] && h[1] > h[2], "{level}{sink}: {h:?}");
+            assert!(spans.len() >= 3, "{level}{sink}: {spans:?}");
+            let free_fall = 60.0 * 2.0 * (2.0 * h[0] / 9.80665).sqrt();
+            assert!(
+                spans[0] > 0.0 && spans[0] < free_fall,
+                "{level}{sink}: first span {} m vs {free_fall} m",
+                spans[0]
+            );
+            assert!(m["max_damper_force_n"].as_f64().unwrap() > 1e3);
+            assert!(m["max_von_mises_pa"].as_f64().unwrap() > 1e6);
+            let region = m["max_stress_region"].as_str().unwrap();
+            assert!(["head", "groove", "head-shank junction", "shank"].contains(&region), "{region}");
+            heights.push(h[0]);
+        }
+        assert!(heights[0] < heights[1] && heights[1] < heights[2], "{level}: {heights:?}");
+        first.push(heights);
+    }
+    for (fe, rigid) in first[1].iter().zip(&first[0]) {
+        let ratio = fe / rigid;
+        assert!((ratio - 1.0).abs() < 0.5, "FE / rigid first rebound {ratio}");
+    }
+}
