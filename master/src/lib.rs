@@ -16,6 +16,7 @@ pub mod record;
 pub mod reference;
 pub mod run;
 pub mod scenario;
+pub mod sweep;
 pub mod system;
 
 pub use run::{RunError, RunOptions, RunOutcome, check, run};

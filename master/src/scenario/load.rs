@@ -94,6 +94,71 @@ pub fn parse(text: &str, file: &Path, base_dir: &Path) -> Result<Scenario, Scena
     Ok(Scenario { file: file.into(), base_dir: base_dir.into(), spec, clock })
 }
 
+/// A scenario key path (`units.uav.parameters."r0[1]"` as segments) and the
+/// value to put there: what a sweep changes per run.
+pub type Edit = (Vec<String>, toml::Value);
+
+/// Splits a TOML dotted key (`units.hook.plugin`, quoted parts allowed) into
+/// its segments.
+pub fn key_path(key: &str) -> Result<Vec<String>, String> {
+    let table: toml::Table =
+        toml::from_str(&format!("{key} = 0")).map_err(|_| format!("\"{key}\" is not a TOML dotted key"))?;
+    let mut path = Vec::new();
+    let mut node = &table;
+    loop {
+        let (k, v) = node.iter().next().expect("one key per level");
+        path.push(k.clone());
+        match v {
+            toml::Value::Table(t) => node = t,
+            _ => return Ok(path),
+        }
+    }
+}
+
+/// Reads a scenario file with `edits` applied to its merged table (after its
+/// `base` chain), as if the file had said so; an edit that reaches into a
+/// value that is not a table is refused naming the key.
+pub fn load_with(path: &Path, edits: &[Edit]) -> Result<Scenario, ScenarioError> {
+    if edits.is_empty() {
+        return load(path);
+    }
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| ScenarioError::at(path, "", format!("cannot read the scenario: {e}")))?;
+    let base_dir = path.parent().map(Path::to_path_buf).unwrap_or_default();
+    let table: toml::Table = toml::from_str(&text).map_err(|e| ScenarioError {
+        file: path.into(),
+        key: String::new(),
+        location: e.span().map(|s| line_col(&text, s.start)),
+        message: format!("TOML syntax error: {}", e.message().trim()),
+    })?;
+    let mut merged = with_bases(table, path, &base_dir, 0)?;
+    for (keys, value) in edits {
+        let mut node = &mut merged;
+        for (i, k) in keys.iter().enumerate() {
+            if i + 1 == keys.len() {
+                node.insert(k.clone(), value.clone());
+                break;
+            }
+            let slot = node.entry(k.clone()).or_insert_with(|| toml::Value::Table(toml::Table::new()));
+            node = slot.as_table_mut().ok_or_else(|| {
+                ScenarioError::at(path, keys[..=i].join("."), "is not a table, so the sweep cannot set a key in it")
+            })?;
+        }
+    }
+    let spec: ScenarioSpec = serde_path_to_error::deserialize(toml::Value::Table(merged)).map_err(|e| {
+        let key = e.path().to_string();
+        ScenarioError {
+            file: path.into(),
+            key: if key == "." { String::new() } else { key },
+            location: None,
+            message: e.into_inner().message().trim().to_string(),
+        }
+    })?;
+    let clock = check_master(&spec, path)?;
+    check_names(&spec, path)?;
+    Ok(Scenario { file: path.into(), base_dir, spec, clock })
+}
+
 /// Resolves `base` chains (at most 8 deep) into one merged table.
 fn with_bases(mut table: toml::Table, file: &Path, dir: &Path, depth: usize) -> Result<toml::Table, ScenarioError> {
     let Some(base) = table.remove("base") else { return Ok(table) };

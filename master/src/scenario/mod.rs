@@ -29,7 +29,7 @@ mod clock;
 mod load;
 
 pub use clock::{Clock, TICKS_PER_SECOND};
-pub use load::{ScenarioError, load, parse};
+pub use load::{Edit, ScenarioError, key_path, load, load_with, parse};
 
 use indexmap::IndexMap;
 use serde::Deserialize;

@@ -8,6 +8,7 @@ mod converge;
 mod describe;
 mod export;
 mod run;
+mod sweep;
 
 use clap::{Parser, Subcommand};
 use std::path::PathBuf;
@@ -71,6 +72,24 @@ enum Command {
         #[arg(long)]
         out: Option<PathBuf>,
     },
+    /// Run a sweep file's runs on all cores (or one shard of them), writing
+    /// one results table; `tailhook sweep merge DIR` joins shard tables.
+    #[command(args_conflicts_with_subcommands = true)]
+    Sweep {
+        #[command(subcommand)]
+        action: Option<SweepAction>,
+        /// The sweep file (scenario, keys and their values).
+        file: Option<PathBuf>,
+        /// Output folder (default: out/<sweep name>).
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// Runs in parallel (default: one per core).
+        #[arg(long, default_value_t = 0)]
+        jobs: usize,
+        /// Run only shard K of N (runs whose number is K-1 modulo N).
+        #[arg(long, value_name = "K/N")]
+        shard: Option<String>,
+    },
     /// Write a unit as a standard .fmu archive.
     Export {
         /// Plugin name or library path.
@@ -83,6 +102,12 @@ enum Command {
         /// Plugin name, library path, FMU folder or .fmu.
         unit: String,
     },
+}
+
+#[derive(Subcommand)]
+enum SweepAction {
+    /// Join the shard tables in DIR (results.shard-K-of-N.csv) into DIR/results.csv.
+    Merge { dir: PathBuf },
 }
 
 /// What a subcommand ended with.
@@ -108,6 +133,13 @@ fn main() -> ExitCode {
             converge::main(&scenario, &steps, algorithms.as_deref(), &reference, metric, signal, out, cli.quiet)
         }
         Command::Describe { unit } => describe::main(&unit),
+        Command::Sweep { action: Some(SweepAction::Merge { dir }), .. } => sweep::merge(&dir, cli.quiet),
+        Command::Sweep { action: None, file: Some(file), out, jobs, shard } => {
+            sweep::main(&file, out, jobs, shard.as_deref(), cli.quiet, verbosity)
+        }
+        Command::Sweep { action: None, file: None, .. } => {
+            Err("tailhook sweep: give a sweep file, or `tailhook sweep merge DIR`".into())
+        }
     };
     match result {
         Ok(Outcome::Done) => ExitCode::SUCCESS,

@@ -1,0 +1,48 @@
+//! `tailhook sweep` and `tailhook sweep merge`.
+
+use crate::Outcome;
+use std::path::{Path, PathBuf};
+use tailhook_interfaces::import::Verbosity;
+use tailhook_master::sweep::{Shard, Sweep, SweepOptions, run_sweep, table};
+
+pub fn main(
+    file: &Path,
+    out: Option<PathBuf>,
+    jobs: usize,
+    shard: Option<&str>,
+    quiet: bool,
+    verbosity: Verbosity,
+) -> Result<Outcome, String> {
+    let sweep = Sweep::load(file).map_err(|e| e.to_string())?;
+    let shard = shard.map(Shard::parse).transpose()?;
+    let stem = file.file_stem().map_or("sweep".to_string(), |s| s.to_string_lossy().into_owned());
+    let opts = SweepOptions {
+        out_dir: out.unwrap_or_else(|| Path::new("out").join(stem)),
+        jobs,
+        shard,
+        progress: !quiet,
+        verbosity,
+    };
+    let report = run_sweep(&sweep, &opts)?;
+    let m = &report.manifest;
+    if !quiet {
+        eprintln!(
+            "{} of {} runs ({} not ok) on {} threads in {:.1} s: {}",
+            m.runs_in_table,
+            m.total_runs,
+            m.failed,
+            m.jobs,
+            m.wall_time_s,
+            report.table.display()
+        );
+    }
+    Ok(if m.failed > 0 { Outcome::RunFailed } else { Outcome::Done })
+}
+
+pub fn merge(dir: &Path, quiet: bool) -> Result<Outcome, String> {
+    let n = table::merge(dir)?;
+    if !quiet {
+        eprintln!("merged {n} runs into {}", dir.join(table::table_name(None)).display());
+    }
+    Ok(Outcome::Done)
+}

@@ -1,0 +1,145 @@
+//! Sweeps: one scenario, many runs. A sweep file ([`spec`]) expands lists of
+//! scenario values into runs; [`run_sweep`] runs them (or one shard of them)
+//! on a pool of worker threads, each run in its own folder
+//! `runs/run-NNNN/` (summary.json, recording.mcap), and writes the results
+//! table ([`table`]) and a manifest. Shards are for a batch scheduler's job
+//! array: `--shard K/N` in job K, then [`table::merge`] joins them.
+
+pub mod spec;
+pub mod table;
+
+pub use spec::{Expand, RunSpec, Shard, Sweep};
+
+use crate::run::{RunOptions, run};
+use crate::scenario::load_with;
+use rayon::prelude::*;
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::time::Instant;
+use table::{Manifest, Row, json_cell, manifest_name, table_name, value_cell};
+use tailhook_interfaces::import::Verbosity;
+
+/// How to run a sweep.
+#[derive(Debug, Clone)]
+pub struct SweepOptions {
+    pub out_dir: PathBuf,
+    /// Worker threads (runs in parallel); 0: one per core.
+    pub jobs: usize,
+    pub shard: Option<Shard>,
+    pub progress: bool,
+    pub verbosity: Verbosity,
+}
+
+/// What a sweep produced.
+#[derive(Debug, Clone)]
+pub struct SweepReport {
+    pub table: PathBuf,
+    pub manifest: Manifest,
+}
+
+/// Runs the sweep's runs (those of the shard, if any) and writes the table.
+///
+/// A run that cannot start (a value the scenario refuses) or whose unit
+/// fails is a row with its status and message, not an abort: a sweep maps
+/// where things work. The metric columns come from the scenario with the
+/// first run's values.
+pub fn run_sweep(sweep: &Sweep, opts: &SweepOptions) -> Result<SweepReport, String> {
+    let wall = Instant::now();
+    let first = sweep.runs.first().ok_or("the sweep has no runs")?;
+    let probe = load_with(&sweep.scenario, &sweep.edits(first)).map_err(|e| e.to_string())?;
+    let mut metrics: Vec<String> = probe.spec.metrics.iter().map(|m| m.name.clone()).collect();
+    metrics.push("coupling_energy_error_j".into());
+    let selected: Vec<&RunSpec> =
+        sweep.runs.iter().filter(|r| opts.shard.is_none_or(|s| s.contains(r.index))).collect();
+    std::fs::create_dir_all(&opts.out_dir).map_err(|e| format!("{}: {e}", opts.out_dir.display()))?;
+    let jobs = if opts.jobs == 0 { std::thread::available_parallelism().map_or(1, |n| n.get()) } else { opts.jobs };
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(jobs)
+        .build()
+        .map_err(|e| format!("cannot start {jobs} worker threads: {e}"))?;
+    let bar = progress_bar(opts.progress, selected.len() as u64);
+    let done = AtomicUsize::new(0);
+    let results: Vec<(Row, f64)> = pool.install(|| {
+        selected
+            .par_iter()
+            .map(|r| {
+                let t = Instant::now();
+                let row = one_run(sweep, r, &metrics, &opts.out_dir, opts.verbosity);
+                let n = done.fetch_add(1, Ordering::Relaxed) + 1;
+                bar.set_position(n as u64);
+                (row, t.elapsed().as_secs_f64())
+            })
+            .collect()
+    });
+    bar.finish_and_clear();
+    let shard = opts.shard.map(|s| (s.k, s.n));
+    let rows: Vec<Row> = results.iter().map(|(r, _)| r.clone()).collect();
+    let table = opts.out_dir.join(table_name(shard));
+    table::write(&table, &sweep.keys, &metrics, &rows)?;
+    let manifest = Manifest {
+        sweep: sweep.file.clone(),
+        scenario: sweep.scenario.clone(),
+        total_runs: sweep.runs.len(),
+        shard,
+        runs_in_table: rows.len(),
+        failed: rows.iter().filter(|r| r.status != "ok").count(),
+        jobs,
+        wall_time_s: wall.elapsed().as_secs_f64(),
+        run_wall_time_s: results.iter().map(|(r, t)| (r.index, *t)).collect(),
+    };
+    let path = opts.out_dir.join(manifest_name(shard));
+    let text = serde_json::to_string_pretty(&manifest).map_err(|e| e.to_string())?;
+    std::fs::write(&path, text + "\n").map_err(|e| format!("{}: {e}", path.display()))?;
+    Ok(SweepReport { table, manifest })
+}
+
+/// One run into `out/runs/run-NNNN`, as a row.
+fn one_run(sweep: &Sweep, r: &RunSpec, metrics: &[String], out: &Path, verbosity: Verbosity) -> Row {
+    let values = r.values.iter().map(value_cell).collect();
+    let mut row =
+        Row { index: r.index, values, status: "ok", message: String::new(), cells: vec![String::new(); metrics.len()] };
+    let scenario = match load_with(&sweep.scenario, &sweep.edits(r)) {
+        Ok(s) => s,
+        Err(e) => {
+            row.status = "error";
+            row.message = e.to_string();
+            return row;
+        }
+    };
+    let opts =
+        RunOptions { out_dir: out.join("runs").join(format!("run-{:04}", r.index)), verbosity, ..Default::default() };
+    match run(&scenario, &opts) {
+        Ok(outcome) => {
+            if let Some(f) = &outcome.failure {
+                row.status = "failed";
+                row.message = f.to_string();
+            }
+            let s = &outcome.summary;
+            for (cell, name) in row.cells.iter_mut().zip(metrics) {
+                let v = s["metrics"].get(name).or_else(|| s.get(name)).filter(|v| !v.is_null());
+                if let Some(v) = v {
+                    *cell = json_cell(v);
+                }
+            }
+        }
+        Err(e) => {
+            row.status = "error";
+            row.message = e.to_string();
+        }
+    }
+    row
+}
+
+fn progress_bar(wanted: bool, runs: u64) -> indicatif::ProgressBar {
+    use std::io::IsTerminal;
+    if !wanted || !std::io::stderr().is_terminal() {
+        return indicatif::ProgressBar::hidden();
+    }
+    let bar = indicatif::ProgressBar::new(runs);
+    bar.set_style(
+        indicatif::ProgressStyle::with_template("{elapsed_precise} [{bar:40}] {pos}/{len} runs")
+            .expect("template is valid")
+            .progress_chars("=> "),
+    );
+    bar
+}
