@@ -30,7 +30,7 @@ pub fn search_path() -> Vec<PathBuf> {
     dirs
 }
 
-fn looks_like_path(spec: &str) -> bool {
+pub fn looks_like_path(spec: &str) -> bool {
     spec.contains('/')
         || spec.ends_with(".fmu")
         || spec.ends_with(std::env::consts::DLL_SUFFIX)

@@ -103,6 +103,9 @@ pub fn run(scenario: &Scenario, opts: &RunOptions) -> Result<RunOutcome, RunErro
     let master = &scenario.spec.master;
     let mut meta = BTreeMap::new();
     meta.insert("scenario".into(), scenario.file.display().to_string());
+    if let Ok(abs) = std::path::absolute(&scenario.file) {
+        meta.insert("scenario_path".into(), abs.display().to_string());
+    }
     meta.insert("algorithm".into(), master.algorithm.name().into());
     meta.insert("extrapolation".into(), master.extrapolation.to_string());
     meta.insert("macro_step_s".into(), format!("{:?}", master.macro_step));
@@ -238,6 +241,7 @@ pub fn run(scenario: &Scenario, opts: &RunOptions) -> Result<RunOutcome, RunErro
     let energy = (!audit.is_empty()).then(|| audit.to_json());
     let summary = json!({
         "scenario": scenario.file.display().to_string(),
+        "scenario_path": std::path::absolute(&scenario.file).ok().map(|p| p.display().to_string()),
         "description": scenario.spec.description,
         "status": if failure.is_none() { "completed" } else { "failed" },
         "failure": failure.as_ref().map(|f| json!({"unit": f.unit, "time": f.time, "message": f.message})),

@@ -6,12 +6,12 @@
 use serde_json::{Map, Value, json};
 
 #[derive(Debug, Clone, PartialEq)]
-enum Step {
+pub(crate) enum Step {
     Key(String),
     Index(usize),
 }
 
-fn parse(name: &str) -> Option<Vec<Step>> {
+pub(crate) fn parse(name: &str) -> Option<Vec<Step>> {
     let mut steps = Vec::new();
     for part in name.split('.') {
         let (key, rest) = match part.find('[') {

@@ -2,7 +2,7 @@
 //! the units output at recording instants; they never change the simulation.
 
 mod csv;
-mod json_layout;
+pub(crate) mod json_layout;
 mod mcap_recorder;
 
 pub use csv::CsvRecorder;

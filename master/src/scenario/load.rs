@@ -178,8 +178,37 @@ fn with_bases(mut table: toml::Table, file: &Path, dir: &Path, depth: usize) -> 
         location: e.span().map(|s| line_col(&text, s.start)),
         message: format!("TOML syntax error: {}", e.message().trim()),
     })?;
-    let parent = with_bases(parent, &path, path.parent().unwrap_or(dir), depth + 1)?;
+    let parent_dir = path.parent().unwrap_or(dir);
+    let mut parent = with_bases(parent, &path, parent_dir, depth + 1)?;
+    anchor_paths(&mut parent, parent_dir);
     Ok(merge(parent, table))
+}
+
+/// Makes the relative paths a base file names (plugin paths, `*_file`
+/// parameters) absolute against the base file's folder, so a variant in
+/// another folder inherits them as the base meant them.
+fn anchor_paths(table: &mut toml::Table, dir: &Path) {
+    let Some(toml::Value::Table(units)) = table.get_mut("units") else { return };
+    let anchor = |s: &mut String| {
+        if !s.is_empty() && Path::new(s.as_str()).is_relative() {
+            *s = dir.join(s.as_str()).to_string_lossy().into_owned();
+        }
+    };
+    for (_, unit) in units.iter_mut() {
+        let Some(unit) = unit.as_table_mut() else { continue };
+        if let Some(toml::Value::String(plugin)) = unit.get_mut("plugin")
+            && crate::plugins::looks_like_path(plugin.as_str())
+        {
+            anchor(plugin);
+        }
+        if let Some(toml::Value::Table(params)) = unit.get_mut("parameters") {
+            for (k, v) in params.iter_mut() {
+                if let (true, toml::Value::String(s)) = (k.ends_with("_file"), v) {
+                    anchor(s);
+                }
+            }
+        }
+    }
 }
 
 /// Merges `over` into `base` in place, so keys keep the base's order (the
@@ -324,4 +353,34 @@ fn check_names(spec: &ScenarioSpec, file: &Path) -> Result<(), ScenarioError> {
         }
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Regression: a variant in another folder than its base read the
+    /// base's `motion_file = "pivot_sink_4.0.csv"` against its own folder
+    /// (found by tests/tests/plots.rs). Relative paths of a base are now
+    /// anchored at the base's folder; the variant's own stay relative to it.
+    #[test]
+    fn variant_in_another_folder_inherits_the_base_relative_files() {
+        let d = tempfile::tempdir().unwrap();
+        let base_dir = d.path().join("base");
+        std::fs::create_dir_all(&base_dir).unwrap();
+        let unit = "plugin = \"plugins/my_unit.so\"\nparameters = { motion_file = \"drive.csv\", k = 1.0 }\n";
+        std::fs::write(
+            base_dir.join("base.toml"),
+            format!("[master]\nalgorithm = \"jacobi\"\nmacro_step = 1e-3\nstop_time = 1.0\n\n[units.a]\n{unit}\n[units.b]\n{unit}"),
+        )
+        .unwrap();
+        let variant = d.path().join("variant.toml");
+        std::fs::write(&variant, "base = \"base/base.toml\"\n[units.b.parameters]\nmotion_file = \"mine.csv\"\n")
+            .unwrap();
+        let s = load(&variant).unwrap();
+        let file = |u: &str| s.spec.units[u].parameters["motion_file"].as_str().unwrap().to_string();
+        assert_eq!(Path::new(&file("a")), base_dir.join("drive.csv"));
+        assert_eq!(file("b"), "mine.csv");
+        assert_eq!(Path::new(&s.spec.units["a"].plugin), base_dir.join("plugins/my_unit.so"));
+    }
 }

@@ -68,6 +68,53 @@ pub struct ScenarioSpec {
     /// without being listed).
     #[serde(default)]
     pub audits: Vec<AuditSpec>,
+    /// PNG figures drawn from the recording (`tailhook plot`, and after
+    /// `tailhook run`).
+    #[serde(default)]
+    pub plots: Vec<PlotSpec>,
+}
+
+/// One `[[plots]]` entry.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PlotSpec {
+    /// File stem: plots/<name>.png.
+    pub name: String,
+    #[serde(default)]
+    pub title: Option<String>,
+    #[serde(default)]
+    pub kind: PlotKind,
+    /// `time`: the `unit.output` signals drawn against time (elements like
+    /// `cable.node_z[3]` allowed). `profile`: array signals without index
+    /// (`hook.von_mises_along`), each drawn against its element number or
+    /// against `x`, at the times `at` (or the time a metric names).
+    pub y: Vec<String>,
+    /// `profile`: an array signal for the abscissa (`cable.node_y`).
+    #[serde(default)]
+    pub x: Option<String>,
+    /// `profile`: times, s (the nearest recorded instant is drawn).
+    #[serde(default)]
+    pub at: Vec<f64>,
+    /// `profile`: a summary.json metric whose value is a time, s, added to `at`.
+    #[serde(default)]
+    pub at_metric: Option<String>,
+    #[serde(default)]
+    pub x_label: Option<String>,
+    #[serde(default)]
+    pub y_label: Option<String>,
+    /// `time`: only this window, s.
+    #[serde(default)]
+    pub from_time: Option<f64>,
+    #[serde(default)]
+    pub to_time: Option<f64>,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Default)]
+#[serde(rename_all = "kebab-case")]
+pub enum PlotKind {
+    #[default]
+    Time,
+    Profile,
 }
 
 /// One `[[audits]]` entry: a force input and a velocity output of the unit

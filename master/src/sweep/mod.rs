@@ -5,10 +5,11 @@
 //! table ([`table`]) and a manifest. Shards are for a batch scheduler's job
 //! array: `--shard K/N` in job K, then [`table::merge`] joins them.
 
+pub mod plots;
 pub mod spec;
 pub mod table;
 
-pub use spec::{Expand, RunSpec, Shard, Sweep};
+pub use spec::{Expand, RunSpec, Shard, Sweep, SweepPlot};
 
 use crate::run::{RunOptions, run};
 use crate::scenario::load_with;

@@ -41,6 +41,25 @@ struct SweepFile {
     #[serde(default)]
     expand: Expand,
     parameters: IndexMap<String, Vec<toml::Value>>,
+    #[serde(default)]
+    plots: Vec<SweepPlot>,
+}
+
+/// One `[[plots]]` entry of a sweep: metrics (results-table columns)
+/// against a swept key, one line per value of the other keys.
+#[derive(Debug, Clone, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct SweepPlot {
+    /// File stem: plots/<name>.png.
+    pub name: String,
+    #[serde(default)]
+    pub title: Option<String>,
+    /// A swept key (as written under [parameters]).
+    pub x: String,
+    /// Metric columns.
+    pub y: Vec<String>,
+    #[serde(default)]
+    pub y_label: Option<String>,
 }
 
 /// One run of a sweep: its number (0-based, stable across shards) and the
@@ -61,6 +80,7 @@ pub struct Sweep {
     pub keys: Vec<String>,
     pub paths: Vec<Vec<String>>,
     pub runs: Vec<RunSpec>,
+    pub plots: Vec<SweepPlot>,
 }
 
 impl Sweep {
@@ -106,6 +126,15 @@ impl Sweep {
                 (0..n).map(|k| lists.iter().map(|l| l[k].clone()).collect()).collect()
             }
         };
+        for (i, p) in spec.plots.iter().enumerate() {
+            if !spec.parameters.contains_key(&p.x) {
+                return Err(ScenarioError::at(
+                    file,
+                    format!("plots[{i}].x"),
+                    format!("\"{}\" is not a swept key (one of {:?})", p.x, spec.parameters.keys().collect::<Vec<_>>()),
+                ));
+            }
+        }
         let dir = file.parent().unwrap_or(Path::new("."));
         Ok(Self {
             file: file.into(),
@@ -114,6 +143,7 @@ impl Sweep {
             keys: spec.parameters.keys().cloned().collect(),
             paths,
             runs: runs.into_iter().enumerate().map(|(index, values)| RunSpec { index, values }).collect(),
+            plots: spec.plots,
         })
     }
 

@@ -7,6 +7,7 @@ mod check;
 mod converge;
 mod describe;
 mod export;
+mod plot;
 mod run;
 mod sweep;
 
@@ -90,6 +91,8 @@ enum Command {
         #[arg(long, value_name = "K/N")]
         shard: Option<String>,
     },
+    /// Draw the PNG figures of a run folder or a sweep folder into DIR/plots/.
+    Plot { dir: PathBuf },
     /// Write a unit as a standard .fmu archive.
     Export {
         /// Plugin name or library path.
@@ -133,6 +136,7 @@ fn main() -> ExitCode {
             converge::main(&scenario, &steps, algorithms.as_deref(), &reference, metric, signal, out, cli.quiet)
         }
         Command::Describe { unit } => describe::main(&unit),
+        Command::Plot { dir } => plot::main(&dir, cli.quiet),
         Command::Sweep { action: Some(SweepAction::Merge { dir }), .. } => sweep::merge(&dir, cli.quiet),
         Command::Sweep { action: None, file: Some(file), out, jobs, shard } => {
             sweep::main(&file, out, jobs, shard.as_deref(), cli.quiet, verbosity)

@@ -36,6 +36,13 @@ pub fn main(
             report.table.display()
         );
     }
+    if shard.is_none() {
+        match tailhook_master::sweep::plots::render(&sweep, &opts.out_dir) {
+            Ok(w) if !quiet && !w.is_empty() => eprintln!("plots: {}", opts.out_dir.join("plots").display()),
+            Ok(_) => {}
+            Err(e) => eprintln!("warning: {e}"),
+        }
+    }
     Ok(if m.failed > 0 { Outcome::RunFailed } else { Outcome::Done })
 }
 
