@@ -4,6 +4,7 @@
 use crate::algorithm::{self, StepControl, Verdict};
 use crate::audit::EnergyAudit;
 use crate::metrics::Metrics;
+use crate::record::scene::Scene;
 use crate::record::{CsvRecorder, McapRecorder, Observer};
 use crate::scenario::{AlgorithmKind, Clock, Scenario, ScenarioError};
 use crate::system::{Override, System, UnitFailure};
@@ -82,6 +83,7 @@ pub fn check(scenario: &Scenario, overrides: &[Override]) -> Result<System, RunE
     Metrics::new(scenario, &sys)?;
     EnergyAudit::new(scenario, &sys)?;
     check_algorithm(scenario, &sys)?;
+    Scene::resolve(&scenario.spec.scene, &sys, &scenario.file)?;
     sys.initialize(&scenario.clock).map_err(|f| {
         ScenarioError::at(&scenario.file, format!("units.{}", f.unit), format!("initialization failed: {}", f.message))
     })?;
@@ -110,8 +112,9 @@ pub fn run(scenario: &Scenario, opts: &RunOptions) -> Result<RunOutcome, RunErro
     meta.insert("extrapolation".into(), master.extrapolation.to_string());
     meta.insert("macro_step_s".into(), format!("{:?}", master.macro_step));
     meta.insert("tailhook_version".into(), env!("CARGO_PKG_VERSION").into());
+    let scene = Scene::resolve(&scenario.spec.scene, &sys, &scenario.file)?;
     let mut observers: Vec<Box<dyn Observer>> =
-        vec![Box::new(McapRecorder::create(&recording_path, meta).map_err(io(&recording_path))?)];
+        vec![Box::new(McapRecorder::create(&recording_path, meta, scene).map_err(io(&recording_path))?)];
     if opts.csv || scenario.spec.record.csv {
         let p = opts.out_dir.join("recording.csv");
         observers.push(Box::new(CsvRecorder::create(&p).map_err(io(&p))?));

@@ -5,6 +5,7 @@
 //! The MCAP writer finishes the file (summary, footer) in [`Observer::end`]
 //! and again on drop, so a run that fails or panics still leaves a valid file.
 
+use super::scene::{FRAME_TRANSFORMS_SCHEMA, SCENE_UPDATE_SCHEMA, Scene};
 use super::{JsonLayout, Observer};
 use crate::system::System;
 use std::collections::BTreeMap;
@@ -21,6 +22,9 @@ pub struct McapRecorder {
     metadata: BTreeMap<String, String>,
     /// Reused message text.
     text: String,
+    scene: Scene,
+    /// Channels of the scene update and the frame transforms.
+    scene_channels: Option<(u16, u16)>,
 }
 
 fn io_err(e: mcap::McapError) -> std::io::Error {
@@ -28,8 +32,9 @@ fn io_err(e: mcap::McapError) -> std::io::Error {
 }
 
 impl McapRecorder {
-    /// Creates the file now (so even a failed initialization leaves one).
-    pub fn create(path: &Path, metadata: BTreeMap<String, String>) -> std::io::Result<Self> {
+    /// Creates the file now (so even a failed initialization leaves one);
+    /// `scene` (possibly empty) adds the Foxglove 3D channels.
+    pub fn create(path: &Path, metadata: BTreeMap<String, String>, scene: Scene) -> std::io::Result<Self> {
         let file = BufWriter::new(File::create(path)?);
         // zstd at its fastest level, in this thread: JSON compresses ~10x
         // even so, and the default level with worker threads cost a landing
@@ -48,6 +53,8 @@ impl McapRecorder {
             sequence: 0,
             metadata,
             text: String::new(),
+            scene,
+            scene_channels: None,
         })
     }
 
@@ -94,6 +101,17 @@ impl Observer for McapRecorder {
             let channel = w.add_channel(schema_id, "/master", "json", &BTreeMap::new()).map_err(io_err)?;
             self.master = Some((channel, layout));
         }
+        if !self.scene.is_empty() {
+            let none = BTreeMap::new();
+            let s =
+                w.add_schema("foxglove.SceneUpdate", "jsonschema", SCENE_UPDATE_SCHEMA.as_bytes()).map_err(io_err)?;
+            let scene = w.add_channel(s, "/scene", "json", &none).map_err(io_err)?;
+            let f = w
+                .add_schema("foxglove.FrameTransforms", "jsonschema", FRAME_TRANSFORMS_SCHEMA.as_bytes())
+                .map_err(io_err)?;
+            let tf = w.add_channel(f, "/tf", "json", &none).map_err(io_err)?;
+            self.scene_channels = Some((scene, tf));
+        }
         Ok(())
     }
 
@@ -114,6 +132,21 @@ impl Observer for McapRecorder {
                 self.text.as_bytes(),
             )
             .map_err(io_err)?;
+        }
+        if let Some((scene, tf)) = self.scene_channels {
+            let (update, transforms) = self.scene.messages(ticks, sys);
+            for (channel, message) in [(scene, update), (tf, transforms)] {
+                w.write_to_known_channel(
+                    &mcap::records::MessageHeader {
+                        channel_id: channel,
+                        sequence: self.sequence,
+                        log_time: ticks.max(0) as u64,
+                        publish_time: ticks.max(0) as u64,
+                    },
+                    message.to_string().as_bytes(),
+                )
+                .map_err(io_err)?;
+            }
         }
         self.sequence = self.sequence.wrapping_add(1);
         Ok(())

@@ -4,6 +4,7 @@
 mod csv;
 pub(crate) mod json_layout;
 mod mcap_recorder;
+pub mod scene;
 
 pub use csv::CsvRecorder;
 pub use json_layout::JsonLayout;

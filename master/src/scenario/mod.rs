@@ -72,6 +72,9 @@ pub struct ScenarioSpec {
     /// `tailhook run`).
     #[serde(default)]
     pub plots: Vec<PlotSpec>,
+    /// Foxglove 3D replay items ([`crate::record::scene`]).
+    #[serde(default)]
+    pub scene: crate::record::scene::SceneSpec,
 }
 
 /// One `[[plots]]` entry.
