@@ -1,6 +1,7 @@
 //! Every scenario shipped under scenarios/ loads, wires, sets its parameters
 //! and initializes (`tailhook check`), so a renamed parameter or port in a
-//! unit cannot leave a broken scenario behind.
+//! unit cannot leave a broken scenario behind. Sweep files (`sweep_*.toml`)
+//! are checked run by run, with each run's values applied.
 
 use tailhook_tests::{ensure_plugins, workspace_root};
 
@@ -23,6 +24,15 @@ fn every_shipped_scenario_checks() {
     files.sort();
     assert!(files.len() >= 7, "{files:?}");
     for f in &files {
+        if f.file_name().is_some_and(|n| n.to_string_lossy().starts_with("sweep_")) {
+            let sweep = tailhook_master::sweep::Sweep::load(f).unwrap_or_else(|e| panic!("{e}"));
+            for r in &sweep.runs {
+                let s = tailhook_master::scenario::load_with(&sweep.scenario, &sweep.edits(r))
+                    .unwrap_or_else(|e| panic!("{}: run {}: {e}", f.display(), r.index));
+                tailhook_master::check(&s, &[]).unwrap_or_else(|e| panic!("{}: run {}: {e}", f.display(), r.index));
+            }
+            continue;
+        }
         let s = tailhook_master::scenario::load(f).unwrap_or_else(|e| panic!("{e}"));
         tailhook_master::check(&s, &[]).unwrap_or_else(|e| panic!("{e}"));
     }
