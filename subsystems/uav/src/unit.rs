@@ -44,6 +44,7 @@ pub struct UavPorts {
     touchdown_point: [RealRef; 3],
     touchdown_height: RealRef,
     x0: RealRef,
+    x0_reference: tailhook_interfaces::IntegerRef,
     y0: RealRef,
     max_substep: RealRef,
     pub hardpoints: [NodeMotion; 4],
@@ -232,8 +233,13 @@ impl Unit for Uav6Dof {
             v3(t, "touchdown_point_body", [-0.6, 0.0, -1.8], "m", "body point placed at touchdown_height at the start");
         let touchdown_height =
             t.parameter("touchdown_height", 0.0, "m", "height of touchdown_point_body above the deck at the start");
-        let x0 = t.parameter("x0", 0.0, "m", "initial deck x of the CG");
-        let y0 = t.parameter("y0", 0.0, "m", "initial deck y of the CG");
+        let x0 = t.parameter("x0", 0.0, "m", "initial deck x of the CG (or of the touchdown point, x0_reference = 1)");
+        let y0 = t.parameter("y0", 0.0, "m", "initial deck y of the CG (or of the touchdown point, x0_reference = 1)");
+        let x0_reference = t.integer_parameter(
+            "x0_reference",
+            0,
+            "what (x0, y0) place: 0 the CG, 1 touchdown_point_body (e.g. the hook point d before the cable)",
+        );
         let max_substep = t.parameter("max_substep", 1e-3, "s", "longest RK4 sub-step inside a macro step");
         let hardpoints = [0, 1, 2, 3].map(|i| t.node_motion(HARDPOINTS[i], &format!("{} hardpoint", HARDPOINTS[i])));
         let out3 = |t: &mut VariableTable, name: &str, unit: &str, what: &str| {
@@ -261,6 +267,7 @@ impl Unit for Uav6Dof {
             touchdown_point,
             touchdown_height,
             x0,
+            x0_reference,
             y0,
             max_substep,
             hardpoints,
@@ -336,13 +343,19 @@ impl Unit for Uav6Dof {
         }
         let [roll, pitch, yaw] = p.attitude.map(|r| values.real(r));
         let q = touchdown::attitude(roll, pitch, yaw);
-        let r0 = touchdown::cg_position(
-            &q,
-            &vec3(values, &p.touchdown_point),
-            values.real(p.touchdown_height),
-            values.real(p.x0),
-            values.real(p.y0),
-        );
+        let point = vec3(values, &p.touchdown_point);
+        let mut r0 =
+            touchdown::cg_position(&q, &point, values.real(p.touchdown_height), values.real(p.x0), values.real(p.y0));
+        match values.integer(p.x0_reference) {
+            0 => {}
+            1 => {
+                // (x0, y0) is where the touchdown point is: move the CG by its offset.
+                let offset = q * point;
+                r0.x -= offset.x;
+                r0.y -= offset.y;
+            }
+            other => return Err(UnitError::parameter("x0_reference", other, "0 (the CG) or 1 (the touchdown point)")),
+        }
         let state = State {
             r: r0,
             q: *q.quaternion(),
