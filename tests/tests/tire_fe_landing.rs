@@ -5,10 +5,10 @@
 
 use tailhook_tests::{run_text, workspace_root};
 
-/// The first 0.3 s: touchdown, the main gears' peak (about 0.17 s) and the
-/// nose gear's touchdown (about 0.11 s). Two FE tires cost about 35 s of
-/// wall time per simulated second; 0.3 s keeps the test near 10 s.
-const STOP: &str = "stop_time = 0.3";
+/// The first 0.25 s: touchdown, the main gears' peak (about 0.17 s) and
+/// the nose gear's touchdown (about 0.11 s). Two FE tires cost about 35 s of
+/// wall time per simulated second; 0.25 s keeps the test near 10-15 s.
+const STOP: &str = "stop_time = 0.25";
 
 const EXTRA_METRICS: &str = r#"
 [[metrics]]

@@ -1,0 +1,374 @@
+//! The FE tire's state and its explicit central-difference sub-step.
+//!
+//! Nodes live in the deck frame D. The bead nodes are the rigid rim's: their
+//! positions are prescribed from the axle kinematics and the wheel's spin
+//! angle, `x = c + R(q) R_y(theta) X_w`; every other node is free, with a
+//! lumped mass. The spin is the rim's degree of freedom: `I dOmega/dt` is the
+//! moment of the forces the tire puts on the rim nodes about the axis (plus
+//! the cable's and the bearing's), advanced with the same central difference
+//! (half-step spin, as the node velocities). Integrating in D rather than in
+//! a wheel frame costs nothing (the hexahedra and the gas law are frame
+//! invariant) and needs no fictitious forces.
+//!
+//! One sub-step (Belytschko, Liu and Moran, box 6.1; seed eq. 1):
+//! forces at x_n (elements, cords, gas, damping, deck contact) ->
+//! `v_{n+1/2} = v_{n-1/2} + h_n f_n / m` -> `x_{n+1} = x_n + dt v_{n+1/2}`,
+//! rim nodes from the kinematics at t_{n+1}. The forces at x_{n+1} are kept
+//! for the next sub-step and for the outputs.
+//!
+//! Damping: mass-proportional on the velocity relative to the rim's rigid
+//! motion `v_c + w_abs x (x - c)` (absolute mass damping would brake a tire
+//! rolling at 60 m/s), lagged by half a step (alpha dt << 1 here).
+
+use crate::cavity::{self, Gas};
+use crate::mesh::Mesh;
+use crate::parameters::TireFeParameters;
+use crate::stable_step;
+use nalgebra::{UnitQuaternion, Vector3};
+use serde::{Deserialize, Serialize};
+use tailhook_interfaces::UnitError;
+use tailhook_mechanics::central_difference::SAFETY_FACTOR;
+use tailhook_mechanics::contact::{ContactPoint, NormalLaw, PenaltyContact, TangentialState};
+use tailhook_tire::geometry::Kinematics;
+
+/// Mass damping during the inflation, 1/s: about twice the lowest inflation
+/// mode's circular frequency (~50 Hz), so it settles in a few of its periods.
+const INFLATION_DAMPING: f64 = 600.0;
+
+/// Deepest tread penetration accepted at the start, m.
+const MAX_INITIAL_PENETRATION: f64 = 1e-3;
+
+/// Sums of one force evaluation.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct Evaluation {
+    /// Hyperelastic + hourglass + cord energy, J.
+    pub strain: f64,
+    /// Elastic energy of the contact springs, J.
+    pub contact_elastic: f64,
+    /// Cavity volume, m3.
+    pub volume: f64,
+    /// Gauge pressure, Pa.
+    pub pressure: f64,
+    /// Deck's force on the tread, D, N.
+    pub contact_force: Vector3<f64>,
+    /// Tread nodes in contact.
+    pub contact_nodes: usize,
+    /// Their reference tributary area, m2.
+    pub contact_area: f64,
+    /// sum of F_i^2 / A_i over the contact nodes (normal force F_i,
+    /// tributary area A_i), N2/m2: over the load it is the load-weighted
+    /// mean nodal pressure.
+    pub contact_pressure_moment: f64,
+    /// Force of the tire on the rim nodes, D, N.
+    pub rim_force: Vector3<f64>,
+    /// Its moment about the wheel centre, D, N.m.
+    pub rim_moment: Vector3<f64>,
+}
+
+/// The model.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct Model {
+    pub p: TireFeParameters,
+    pub mesh: Mesh,
+    /// Lumped (scaled) nodal masses, kg.
+    pub mass: Vec<f64>,
+    /// Physical tire mass, kg.
+    pub tire_mass: f64,
+    /// Mass added by mass scaling, kg.
+    pub added_mass: f64,
+    hourglass_stiffness: Vec<f64>,
+    /// Rim node positions in the wheel frame, m (the reference: they never deform).
+    wheel: Vec<Vector3<f64>>,
+    pub x: Vec<Vector3<f64>>,
+    /// Half-step velocities, m/s.
+    pub v: Vec<Vector3<f64>>,
+    /// Nodal forces at x, N.
+    pub f: Vec<Vector3<f64>>,
+    /// Penalty stiffness per tread node, N/m.
+    contact_stiffness: Vec<f64>,
+    tangential: Vec<TangentialState>,
+    pub gas: Gas,
+    /// CFL sub-step, s.
+    pub stable_step: f64,
+    /// Spin angle of the rim relative to the axle frame, rad.
+    pub theta: f64,
+    /// Absolute spin of the rim about its axis (half step), rad/s.
+    pub spin: f64,
+    previous_step: f64,
+    /// Strain energy of the inflated, unloaded tire, J.
+    strain0: f64,
+    /// Energy dissipated by contact damping and friction, mass damping and the bearing, J.
+    pub dissipated: f64,
+    /// The dissipation's parts: mass damping, contact friction, contact damping, bearing, J.
+    pub dissipated_parts: [f64; 4],
+    /// Outer radius after inflation (crown), m.
+    pub inflated_radius: f64,
+    pub eval: Evaluation,
+    contact_on: bool,
+}
+
+fn error(message: String) -> UnitError {
+    UnitError::new(message)
+}
+
+impl Model {
+    /// Builds, inflates and places the tire at the axle pose `k`.
+    pub fn new(p: TireFeParameters, k: &Kinematics) -> Result<Self, UnitError> {
+        let mesh = Mesh::build(p.mesh, p.carcass_meridional, p.carcass_circumferential).map_err(|e| {
+            error(format!(
+                "parameters \"tread_thickness\"/\"sidewall_thickness\"/\"rim_width\": the section gives an inverted \
+                 element ({e:?}); expected thinner rubber or a wider section"
+            ))
+        })?;
+        let n = mesh.positions.len();
+        let (mu, _) = p.material.lame();
+        let lumped = stable_step::lump(&mesh, p.density, p.material.p_wave_modulus(), p.target_step);
+        let mass = lumped.mass;
+        let hourglass_stiffness = mesh.hexahedra.iter().map(|h| h.hourglass_stiffness(p.hourglass, mu)).collect();
+        let stable_step = (SAFETY_FACTOR * lumped.critical_step).min(p.max_substep);
+        let contact_stiffness =
+            mesh.tread.iter().map(|&(a, _)| p.contact_penalty_factor * mass[a] / stable_step.powi(2)).collect();
+        let wheel = mesh.positions.clone();
+        let ntread = mesh.tread.len();
+        let mut model = Self {
+            x: mesh.positions.clone(),
+            v: vec![Vector3::zeros(); n],
+            f: vec![Vector3::zeros(); n],
+            mass,
+            tire_mass: lumped.physical,
+            added_mass: lumped.added,
+            hourglass_stiffness,
+            wheel,
+            contact_stiffness,
+            tangential: vec![TangentialState::default(); ntread],
+            gas: Gas {
+                exponent: p.gas_exponent,
+                ambient: p.ambient_pressure,
+                pressure0: p.inflation_pressure + p.ambient_pressure,
+                volume0: 1.0,
+            },
+            stable_step,
+            theta: 0.0,
+            spin: 0.0,
+            previous_step: 0.0,
+            strain0: 0.0,
+            dissipated: 0.0,
+            dissipated_parts: [0.0; 4],
+            inflated_radius: p.mesh.radius,
+            eval: Evaluation::default(),
+            contact_on: false,
+            mesh,
+            p,
+        };
+        model.inflate()?;
+        model.place(k);
+        // A tread already deep in the deck would meet the full penalty
+        // stiffness at once and crush the elements in the first sub-step.
+        let depth = model.mesh.tread.iter().map(|&(a, _)| model.p.deck_height - model.x[a].z).fold(0.0, f64::max);
+        if depth > MAX_INITIAL_PENETRATION {
+            return Err(error(format!(
+                "the inflated tire starts {:.1} mm into the deck (axle.r[3] = {} m, inflated radius {:.4} m,                  deck_height {} m): expected the axle at least the inflated radius above the deck; start it                  above and let the master lower it",
+                1e3 * depth,
+                k.r.z,
+                model.inflated_radius,
+                model.p.deck_height
+            )));
+        }
+        Ok(model)
+    }
+
+    /// Damped inflation at constant pressure about a fixed rim, in the wheel
+    /// frame, then the gas amount is fixed at the inflated volume.
+    fn inflate(&mut self) -> Result<(), UnitError> {
+        let at_rest =
+            Kinematics { r: Vector3::zeros(), q: UnitQuaternion::identity(), v: Vector3::zeros(), w: Vector3::zeros() };
+        self.gas.volume0 = cavity::volume(&self.mesh.cavity, &self.x, &Vector3::zeros());
+        let steps = (self.p.inflation_time / self.stable_step).ceil() as usize;
+        let damping = self.p.mass_damping;
+        self.p.mass_damping = INFLATION_DAMPING;
+        // Constant pressure (exponent 0) while the tire takes its inflated shape.
+        let gas = self.gas;
+        self.gas.exponent = 0.0;
+        self.forces(&at_rest, self.stable_step)?;
+        for _ in 0..steps {
+            self.advance(self.stable_step, &at_rest, 0.0)?;
+        }
+        self.p.mass_damping = damping;
+        self.gas = gas;
+        self.gas.volume0 = cavity::volume(&self.mesh.cavity, &self.x, &Vector3::zeros());
+        self.forces(&at_rest, self.stable_step)?;
+        self.strain0 = self.eval.strain;
+        self.inflated_radius =
+            self.mesh.mid_rings[0].iter().map(|&a| self.x[a].x.hypot(self.x[a].z)).fold(0.0, f64::max);
+        self.wheel.clone_from(&self.x);
+        self.previous_step = 0.0;
+        self.dissipated = 0.0;
+        self.dissipated_parts = [0.0; 4];
+        Ok(())
+    }
+
+    /// Moves the inflated tire (positions in the wheel frame) to the pose `k`
+    /// with the rigid velocity field of the axle and the initial spin.
+    fn place(&mut self, k: &Kinematics) {
+        let axis = k.q * Vector3::y();
+        self.spin = self.p.initial_spin + k.w.dot(&axis);
+        let w_abs = self.absolute_angular_velocity(k);
+        for a in 0..self.x.len() {
+            self.x[a] = k.r + k.q * self.wheel[a];
+            self.v[a] = k.v + w_abs.cross(&(self.x[a] - k.r));
+        }
+        self.contact_on = true;
+        self.tangential.iter_mut().for_each(|s| *s = TangentialState::default());
+    }
+
+    fn absolute_angular_velocity(&self, k: &Kinematics) -> Vector3<f64> {
+        let axis = k.q * Vector3::y();
+        k.w + axis * (self.spin - k.w.dot(&axis))
+    }
+
+    /// Evaluates the nodal forces at the current positions into `f` and `eval`.
+    pub fn forces(&mut self, k: &Kinematics, dt: f64) -> Result<(), UnitError> {
+        let w_abs = self.absolute_angular_velocity(k);
+        let f = &mut self.f;
+        let x = &self.x;
+        f.iter_mut().for_each(|v| *v = Vector3::zeros());
+        let mut e = Evaluation::default();
+        for (i, h) in self.mesh.hexahedra.iter().enumerate() {
+            let energy = h.add_forces(x, &self.p.material, self.hourglass_stiffness[i], f).ok_or_else(|| {
+                error(format!("hexahedron {i} inverted (det F <= 0): the tire is crushed or the sub-step is unstable"))
+            })?;
+            e.strain += energy.strain + energy.hourglass;
+        }
+        for c in &self.mesh.cords {
+            let [a, b] = c.nodes;
+            let d = x[b] - x[a];
+            let l = d.norm();
+            let t = c.axial_stiffness * (l - c.length) / c.length;
+            f[a] += d * (t / l);
+            f[b] -= d * (t / l);
+            e.strain += 0.5 * c.axial_stiffness * (l - c.length).powi(2) / c.length;
+        }
+        e.volume = cavity::volume(&self.mesh.cavity, x, &k.r);
+        if e.volume.is_nan() || e.volume <= 0.0 {
+            return Err(error(format!("cavity volume {} m3 is not positive: the mesh folded", e.volume)));
+        }
+        e.pressure = self.gas.gauge_pressure(e.volume);
+        cavity::add_pressure_forces(&self.mesh.cavity, x, &k.r, e.pressure, f);
+        let alpha = self.p.mass_damping;
+        let mut damping_power = 0.0;
+        // The damper acts between each node and the rim's rigid motion: its
+        // reaction goes to the rim (force and moment), or the damper would
+        // push the tire against nothing and the axle work would not balance.
+        let (mut reaction, mut reaction_moment) = (Vector3::zeros(), Vector3::zeros());
+        if alpha > 0.0 {
+            for a in 0..x.len() {
+                if !self.mesh.on_rim[a] {
+                    let rel = self.v[a] - k.v - w_abs.cross(&(x[a] - k.r));
+                    let d = rel * (alpha * self.mass[a]);
+                    f[a] -= d;
+                    reaction += d;
+                    reaction_moment += (x[a] - k.r).cross(&d);
+                    damping_power += alpha * self.mass[a] * rel.norm_squared();
+                }
+            }
+        }
+        let mut parts = [damping_power * dt, 0.0, 0.0, 0.0];
+        if self.contact_on {
+            for (t, &(a, area)) in self.mesh.tread.iter().enumerate() {
+                let gap = x[a].z - self.p.deck_height;
+                if gap >= 0.0 && self.tangential[t] == TangentialState::default() {
+                    continue;
+                }
+                let law = PenaltyContact {
+                    normal: NormalLaw {
+                        stiffness: self.contact_stiffness[t],
+                        thickness: f64::INFINITY,
+                        thickness_factor: 1.0,
+                        damping_ratio: self.p.contact_damping_ratio,
+                    },
+                    friction: self.p.friction,
+                    poisson_ratio: self.p.poisson_ratio,
+                    tension_cutoff: true,
+                };
+                let point =
+                    ContactPoint { gap, normal: Vector3::z_axis(), relative_velocity: self.v[a], mass: self.mass[a] };
+                let c = law.evaluate(&point, dt, &mut self.tangential[t]);
+                if c.normal > 0.0 || c.tangential != Vector3::zeros() {
+                    f[a] += c.force;
+                    e.contact_force += c.force;
+                    e.contact_nodes += 1;
+                    e.contact_area += area;
+                    e.contact_pressure_moment += c.normal * c.normal / area;
+                    e.contact_elastic += c.elastic_energy;
+                    parts[1] += c.friction_work;
+                    parts[2] -= c.viscous * self.v[a].z * dt;
+                }
+            }
+        }
+        self.dissipated += parts.iter().sum::<f64>();
+        for (total, part) in self.dissipated_parts.iter_mut().zip(parts) {
+            *total += part;
+        }
+        e.rim_force = reaction;
+        e.rim_moment = reaction_moment;
+        for a in 0..x.len() {
+            if self.mesh.on_rim[a] {
+                e.rim_force += f[a];
+                e.rim_moment += (x[a] - k.r).cross(&f[a]);
+            }
+        }
+        self.eval = e;
+        Ok(())
+    }
+
+    /// One sub-step of `dt` to the kinematics `k` at its end, with the
+    /// cable's torque about the spin axis (N.m); the forces at the start
+    /// must be in `f` (from [`Model::forces`]). Ends with the forces at the
+    /// new positions. Returns the bearing's torque on the rim, N.m.
+    pub fn advance(&mut self, dt: f64, k: &Kinematics, cable_torque: f64) -> Result<f64, UnitError> {
+        let h = 0.5 * (self.previous_step + dt);
+        let axis = k.q * Vector3::y();
+        let torque = self.eval.rim_moment.dot(&axis) + cable_torque;
+        let inertia = self.p.wheel_inertia;
+        let trial = self.spin + h * torque / inertia - k.w.dot(&axis);
+        let stop = self.p.bearing_friction_torque * h / inertia;
+        let omega = if trial.abs() <= stop { 0.0 } else { trial - stop.copysign(trial) };
+        let bearing = inertia * (omega - trial) / h;
+        self.dissipated += -bearing * omega * dt;
+        self.dissipated_parts[3] += -bearing * omega * dt;
+        self.spin = omega + k.w.dot(&axis);
+        for a in 0..self.x.len() {
+            if !self.mesh.on_rim[a] {
+                self.v[a] += self.f[a] * (h / self.mass[a]);
+                self.x[a] += self.v[a] * dt;
+            }
+        }
+        self.theta += dt * omega;
+        let pose = k.q * UnitQuaternion::from_axis_angle(&Vector3::y_axis(), self.theta);
+        let w_abs = self.absolute_angular_velocity(k);
+        for a in 0..self.x.len() {
+            if self.mesh.on_rim[a] {
+                self.x[a] = k.r + pose * self.wheel[a];
+                self.v[a] = k.v + w_abs.cross(&(self.x[a] - k.r));
+            }
+        }
+        self.previous_step = dt;
+        self.forces(k, dt)?;
+        Ok(bearing)
+    }
+
+    /// Kinetic energy of the rim's spin and of the tire relative to the wheel centre, J.
+    pub fn spin_kinetic_energy(&self, k: &Kinematics) -> f64 {
+        let tire: f64 = (0..self.x.len())
+            .filter(|&a| !self.mesh.on_rim[a])
+            .map(|a| 0.5 * self.mass[a] * (self.v[a] - k.v).norm_squared())
+            .sum();
+        0.5 * self.p.wheel_inertia * self.spin * self.spin + tire
+    }
+
+    /// Elastic energy relative to the inflated unloaded tire (rubber,
+    /// hourglass, cords, contact springs, gas), J.
+    pub fn elastic_energy(&self) -> f64 {
+        self.eval.strain - self.strain0 + self.eval.contact_elastic + self.gas.energy(self.eval.volume)
+    }
+}
