@@ -596,16 +596,21 @@ impl System {
                 pairs.push((src_u, src, dst_u, dst));
             }
         }
-        // Extra components both sides declare (e.g. a contact point) are wired too.
-        for (sym, i, v) in oc.iter().chain(&xc) {
-            if nodes::KINEMATICS.iter().chain(&nodes::LOAD).any(|c| c.symbol == sym) || v.causality != Causality::Output
-            {
-                continue;
-            }
-            let (src_u, dst_u, dst_c) =
-                if oc.iter().any(|(_, _, o)| o.name == v.name) { (owner, other, &xc) } else { (other, owner, &oc) };
-            if let Some(dst) = find(dst_c, sym, *i).filter(|d| d.causality == Causality::Input && d.unit == v.unit) {
-                pairs.push((src_u, v.clone(), dst_u, dst));
+        // Extra components both sides declare (e.g. a contact point) are wired
+        // too, output to input, each side's list walked with its own unit (the
+        // two nodes may share the name, so a variable's name alone does not
+        // tell its side).
+        let sides = [(owner, &oc, other, &xc), (other, &xc, owner, &oc)];
+        for (src_u, src_c, dst_u, dst_c) in sides {
+            for (sym, i, v) in src_c.iter() {
+                let standard = nodes::KINEMATICS.iter().chain(&nodes::LOAD).any(|c| c.symbol == sym);
+                if standard || v.causality != Causality::Output {
+                    continue;
+                }
+                if let Some(dst) = find(dst_c, sym, *i).filter(|d| d.causality == Causality::Input && d.unit == v.unit)
+                {
+                    pairs.push((src_u, v.clone(), dst_u, dst));
+                }
             }
         }
         for (src_u, src, dst_u, dst) in pairs {

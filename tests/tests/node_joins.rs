@@ -95,3 +95,61 @@ fn driver_receives_the_spring_load_it_pulls_against() {
         assert!((q[3] - (WZ * T / 2.0).sin()).abs() < 1e-12, "q = {q:?}");
     }
 }
+
+/// Regression: joining two nodes of the same name (hook-rigid's `head` and
+/// the cable's `head`) took the cable's extra output `head.contact_point`
+/// for the hook's own (the side was told by the variable's name), so the
+/// contact point was never wired. Both extra components now go output to
+/// input: the cable's contact point to the hook, the hook's effective mass
+/// to the cable.
+#[test]
+fn same_named_nodes_wire_their_extra_components_both_ways() {
+    tailhook_tests::ensure_plugins();
+    let d = tempfile::tempdir().unwrap();
+    let text = r#"
+[master]
+algorithm = "gauss-seidel"
+macro_step = 1e-4
+stop_time = 1e-3
+
+[units.driver]
+plugin = "kinematic-driver"
+parameters = { "r0[3]" = 1.4 }
+
+[units.hook]
+plugin = "hook-rigid"
+
+[units.cable]
+plugin = "cable-string"
+inputs = { "tire_nlg.*" = 0.0, "tire_mlg_left.*" = 0.0, "tire_mlg_right.*" = 0.0 }
+
+[[joins]]
+a = "driver.drive"
+b = "hook.pivot"
+
+[[joins]]
+a = "hook.head"
+b = "cable.head"
+"#;
+    let file = tailhook_tests::write_scenario(d.path(), "s.toml", text);
+    let scenario = tailhook_master::scenario::load(&file).unwrap();
+    let sys = tailhook_master::check(&scenario, &[]).unwrap_or_else(|e| panic!("{e}"));
+    let names: Vec<(String, String)> = sys
+        .wires
+        .iter()
+        .map(|w| {
+            let (a, b) = (&sys.units[w.from_unit], &sys.units[w.to_unit]);
+            (
+                format!("{}.{}", a.name, a.outputs[w.from_output].name),
+                format!("{}.{}", b.name, b.inputs[w.to_input].name),
+            )
+        })
+        .collect();
+    for (from, to) in [
+        ("cable.head.contact_point[1]", "hook.head.contact_point[1]"),
+        ("cable.head.contact_point[3]", "hook.head.contact_point[3]"),
+        ("hook.head.effective_mass[1]", "cable.head.effective_mass[1]"),
+    ] {
+        assert!(names.iter().any(|(a, b)| a == from && b == to), "{from} -> {to} missing in {names:?}");
+    }
+}

@@ -1,1 +1,26 @@
-//! Deck pendant, wire rope supports and the cable contacts (hook, tire, deck) coupled to the arresting gear (work in progress).
+//! `tailhook-cable`: the deck pendant across the deck, its four wire rope
+//! supports, and every contact with the cable (hook-cable, tire-cable,
+//! cable-deck), coupled at the deck sheaves to the MK7-3 arresting gear of
+//! `tailhook-arresting-gear` (seed sections 2.3 and 4.2; DESIGN.md sections
+//! 3-4; issue 6).
+//!
+//! Two fidelity levels with the same ports: [`CableString`] (lumped masses,
+//! tension-only springs) and [`CableFe`] (plus bending springs, so kink
+//! waves travel and reflect). Modules: [`params`] (every parameter, defaults
+//! and tags), [`rope`] (the chain and its central difference), [`supports`],
+//! [`contact`] (deck, hook, tire, geometry), [`model`] (the pendant with
+//! everything attached, gear coupling, energy ledger), [`param_table`] and
+//! [`ports`] (the FMI variables), [`unit`] (the two units).
+
+pub mod contact;
+pub mod model;
+pub mod param_table;
+pub mod params;
+pub mod ports;
+pub mod rope;
+pub mod supports;
+pub mod unit;
+
+pub use model::Pendant;
+pub use params::CableParams;
+pub use unit::{CableCore, CableFe, CableString};

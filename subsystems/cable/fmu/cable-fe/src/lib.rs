@@ -1,1 +1,2 @@
-//! The `cable-fe` unit as an FMI 2.0 Co-Simulation shared library (work in progress).
+//! The `cable-fe` unit as an FMI 2.0 Co-Simulation shared library.
+tailhook_interfaces::export_fmu!(tailhook_cable::CableFe);

@@ -1,0 +1,141 @@
+//! Hook-cable contact: every pendant element against the hook head's chain
+//! of capsules (interfaces::contact_geometry, the contract both sides read).
+//!
+//! For element e (nodes e, e+1) and capsule k (segment a-b, radius r_k, in
+//! the head frame, placed in D with the head's pose), the closest points of
+//! the two segments give the gap d - r_k - r_cable and the normal from the
+//! capsule axis to the cable. Each element takes its most penetrating
+//! capsule, and the penalty law of seed eq. 2-6 gives the force on the cable
+//! (the slave), shared by the two nodes in the ratio of the closest point
+//! (1 - s, s). The hook gets the opposite force at the capsule's surface
+//! point, hence a moment about the hook point (the head node); the contact
+//! point returned to the hook is the force-weighted mean of those surface
+//! points, in the head frame.
+
+use super::geometry::segment_segment;
+use crate::rope::Rope;
+use nalgebra::{Matrix3, Unit, Vector3};
+use serde::{Deserialize, Serialize};
+use tailhook_interfaces::contact_geometry::{HEAD_CAPSULE_COUNT, HeadGeometry};
+use tailhook_mechanics::contact::{ContactPoint, PenaltyContact, TangentialState};
+
+/// The hook head's pose for one evaluation.
+#[derive(Debug, Clone, Copy)]
+pub struct HeadPose {
+    /// Hook point (head frame origin), deck frame, m.
+    pub r: Vector3<f64>,
+    /// Head frame to deck frame.
+    pub rot: Matrix3<f64>,
+    pub v: Vector3<f64>,
+    pub w: Vector3<f64>,
+    /// Effective mass at the head, kg (infinite: a prescribed motion).
+    pub mass: f64,
+}
+
+/// What one evaluation gives the hook.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct HeadLoad {
+    /// Force on the hook, deck frame, N.
+    pub force: Vector3<f64>,
+    /// Moment about the hook point on the hook, deck frame, N.m.
+    pub moment: Vector3<f64>,
+    /// Force-weighted contact point, head frame, m (zero without contact).
+    pub point_head: Vector3<f64>,
+    /// Sum of the normal forces, N.
+    pub normal: f64,
+    /// Index of the capsule carrying the largest normal force (none: no contact).
+    pub region: Option<usize>,
+    /// Energy dissipated over the step, J.
+    pub dissipated: f64,
+    /// Elastic energy stored in the contact, J.
+    pub elastic_energy: f64,
+}
+
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct HookContact {
+    pub law: PenaltyContact,
+    pub geometry: HeadGeometry,
+    pub radius: f64,
+    /// Stick springs, one per element.
+    pub state: Vec<TangentialState>,
+}
+
+impl HookContact {
+    pub fn new(law: PenaltyContact, geometry: HeadGeometry, radius: f64, elements: usize) -> Self {
+        Self { law, geometry, radius, state: vec![TangentialState::default(); elements] }
+    }
+
+    /// Bounding sphere of the chain in the head frame: centre and radius, m.
+    fn bound(&self) -> (Vector3<f64>, f64) {
+        let c = &self.geometry.capsules;
+        let mut centre = Vector3::zeros();
+        for k in c {
+            centre += (Vector3::from(k.a) + Vector3::from(k.b)) * (0.5 / HEAD_CAPSULE_COUNT as f64);
+        }
+        let r = c
+            .iter()
+            .map(|k| (Vector3::from(k.a) - centre).norm().max((Vector3::from(k.b) - centre).norm()) + k.radius)
+            .fold(0.0, f64::max);
+        (centre, r)
+    }
+
+    /// Adds the contact forces to the rope's loads for a step of `dt` and
+    /// returns the load on the hook.
+    pub fn apply(&mut self, rope: &mut Rope, head: &HeadPose, dt: f64) -> HeadLoad {
+        let (centre_h, bound) = self.bound();
+        let centre = head.r + head.rot * centre_h;
+        let caps: [(Vector3<f64>, Vector3<f64>, f64); HEAD_CAPSULE_COUNT] = std::array::from_fn(|k| {
+            let c = &self.geometry.capsules[k];
+            (head.r + head.rot * Vector3::from(c.a), head.r + head.rot * Vector3::from(c.b), c.radius)
+        });
+        let mut out = HeadLoad::default();
+        let mut weighted = Vector3::zeros();
+        let mut by_region = [0.0; HEAD_CAPSULE_COUNT];
+        for e in 0..rope.elements() {
+            let (p0, p1) = (rope.x[e], rope.x[e + 1]);
+            let reach = bound + self.radius + (p1 - p0).norm();
+            if (p0 - centre).norm_squared() > reach * reach {
+                if self.state[e] != TangentialState::default() {
+                    self.state[e] = TangentialState::default();
+                }
+                continue;
+            }
+            let mut best: Option<(f64, usize, f64, f64, Vector3<f64>)> = None;
+            for (k, (a, b, r)) in caps.iter().enumerate() {
+                let (s, t, d) = segment_segment(&p0, &p1, a, b);
+                let gap = d.norm() - r - self.radius;
+                if gap < 0.0 && best.is_none_or(|x| gap < x.0) {
+                    best = Some((gap, k, s, t, d));
+                }
+            }
+            let Some((gap, k, s, t, d)) = best else {
+                self.state[e] = TangentialState::default();
+                continue;
+            };
+            let Some(normal) = Unit::try_new(d, 1e-12) else { continue };
+            let (a, b, r) = caps[k];
+            let axis_point = a + (b - a) * t;
+            let surface = axis_point + normal.as_ref() * r;
+            let v_cable = rope.v[e] * (1.0 - s) + rope.v[e + 1] * s;
+            let v_head = head.v + head.w.cross(&(surface - head.r));
+            let m_cable = 0.5 * (rope.mass[e] + rope.mass[e + 1]);
+            let mass = if head.mass.is_finite() { m_cable * head.mass / (m_cable + head.mass) } else { m_cable };
+            let point = ContactPoint { gap, normal, relative_velocity: v_cable - v_head, mass };
+            let c = self.law.evaluate(&point, dt, &mut self.state[e]);
+            rope.force[e] += c.force * (1.0 - s);
+            rope.force[e + 1] += c.force * s;
+            out.force -= c.force;
+            out.moment -= (surface - head.r).cross(&c.force);
+            weighted += (surface - head.r) * c.normal.abs();
+            out.normal += c.normal;
+            by_region[k] += c.normal;
+            out.dissipated += -c.viscous * normal.dot(&point.relative_velocity) * dt + c.friction_work;
+            out.elastic_energy += c.elastic_energy;
+        }
+        if out.normal > 0.0 {
+            out.point_head = head.rot.transpose() * (weighted / out.normal);
+            out.region = (0..HEAD_CAPSULE_COUNT).max_by(|&i, &j| by_region[i].total_cmp(&by_region[j]));
+        }
+        out
+    }
+}

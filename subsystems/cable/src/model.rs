@@ -1,0 +1,316 @@
+//! The pendant with everything attached: supports, deck, hook and tire
+//! contacts, and the arresting gear at its ends; one central difference
+//! sub-step at a time, with the energy ledger.
+//!
+//! Gear coupling (the choice issue 6 asks to document): the two end nodes
+//! stay at the deck sheaves, and the cable the gear pays out through a
+//! sheave lengthens the end element's rest length, L_end = L + u_i. Why: the
+//! cable that passes a deck sheave during an arrest is purchase cable (the
+//! pendant is shackled to it near the sheave), so the pendant's own material
+//! and mass stay on the deck and only the lead's length grows; the lead's
+//! mass and the sheaves' inertia are in the gear's payout coordinate (its
+//! `end_mass`). Each sub-step passes the end elements' tensions as the pulls
+//! and reads the payouts back after the gear's step, so the gear integrates
+//! with the unit's own sub-step (it must be within the gear's stable step).
+
+use crate::contact::deck::DeckContact;
+use crate::contact::hook::{HeadLoad, HeadPose, HookContact};
+use crate::contact::law;
+use crate::contact::tire::{TireContact, Wheel, WheelLoad};
+use crate::params::CableParams;
+use crate::rope::Rope;
+use crate::supports::Supports;
+use nalgebra::Vector3;
+use serde::{Deserialize, Serialize};
+use tailhook_arresting_gear::{ArrestingGear, ArrestingGearParams};
+use tailhook_interfaces::UnitError;
+use tailhook_interfaces::contact_geometry::HeadGeometry;
+
+/// Damping used while settling the pendant at initialization, 1/s: near
+/// critical for the 7 m spans' fundamental (omega = pi c_t / s, about 15 rad/s).
+const SETTLE_DAMPING: f64 = 30.0;
+
+/// A gear error with its parameter named as this unit's (`gear.` prefix).
+fn gear_error(m: String) -> UnitError {
+    UnitError::new(m.replacen("parameter \"", "parameter \"gear.", 1))
+}
+
+/// The wheels, in port order.
+pub const WHEELS: [&str; 3] = ["tire_nlg", "tire_mlg_left", "tire_mlg_right"];
+
+/// Energy accounts, J (work and dissipation since initialization).
+#[derive(Debug, Clone, Copy, Default, Serialize, Deserialize)]
+pub struct Ledger {
+    pub dissipated_damping: f64,
+    /// By the element dampers (axial_damping), J.
+    pub dissipated_axial: f64,
+    pub dissipated_supports: f64,
+    pub dissipated_deck: f64,
+    pub dissipated_hook: f64,
+    pub dissipated_tires: f64,
+    /// Work the hook did on the cable (minus the work of the load on it), J.
+    pub work_head: f64,
+    /// Work each wheel did on the cable, J.
+    pub work_tires: [f64; 3],
+    /// Work the pendant did on the gear through the deck sheaves, J.
+    pub work_gear: f64,
+    /// Stored energy at the end of initialization, J.
+    pub stored0: f64,
+}
+
+/// Stored energies now, J.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Stored {
+    pub kinetic: f64,
+    pub axial: f64,
+    pub bending: f64,
+    pub gravity: f64,
+    pub supports: f64,
+    pub contact: f64,
+}
+
+impl Stored {
+    pub fn total(&self) -> f64 {
+        self.kinetic + self.axial + self.bending + self.gravity + self.supports + self.contact
+    }
+}
+
+/// Loads of one sub-step on the bodies the cable touches.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Loads {
+    pub head: HeadLoad,
+    pub wheels: [WheelLoad; 3],
+}
+
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct Pendant {
+    pub params: CableParams,
+    pub gear_params: ArrestingGearParams,
+    pub rope: Rope,
+    pub supports: Supports,
+    pub deck: DeckContact,
+    pub hook: HookContact,
+    pub tires: [TireContact; 3],
+    /// The arresting gear; `None` holds the ends (a test rig).
+    pub gear: Option<ArrestingGear>,
+    /// End element rest length at zero payout, m.
+    pub lead_rest0: f64,
+    pub ledger: Ledger,
+    /// Contact elastic energy of the last sub-step, J.
+    contact_elastic: f64,
+    /// The largest contact stiffness on one node, N/m (stable step).
+    contact_stiffness: f64,
+}
+
+impl Pendant {
+    /// Builds the pendant straight between the sheaves at the support
+    /// height and, if `settle_time` > 0, lets it settle onto its supports
+    /// under gravity with the ends held.
+    pub fn new(
+        params: CableParams,
+        gear_params: ArrestingGearParams,
+        geometry: HeadGeometry,
+        with_bending: bool,
+        with_gear: bool,
+    ) -> Result<Self, UnitError> {
+        params.validate()?;
+        gear_params.validate().map_err(gear_error)?;
+        geometry.validate().map_err(UnitError::new)?;
+        let p = params;
+        let half = gear_params.half_span;
+        for (k, y) in p.support_y.iter().enumerate() {
+            if y.abs() >= half - p.element_length {
+                return Err(UnitError::parameter(
+                    &format!("support_y[{}]", k + 1),
+                    y,
+                    &format!(
+                        "a support inside the span, |y| < gear.half_span - element_length = {} m",
+                        half - p.element_length
+                    ),
+                ));
+            }
+        }
+        let elements = ((2.0 * half / p.element_length).round() as usize).max(2);
+        // Start on the saddles' level between the outer supports and on
+        // straight lines down to the sheaves, rest lengths at the pretension.
+        let ei = if with_bending { p.bending_stiffness } else { 0.0 };
+        let (y_lo, y_hi) =
+            p.support_y.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |a, y| (a.0.min(*y), a.1.max(*y)));
+        let z_at = |y: f64| {
+            let ramp =
+                |d: f64, run: f64| p.sheave_height + (p.support_height - p.sheave_height) * (d / run).clamp(0.0, 1.0);
+            if y < y_lo {
+                ramp(y + half, y_lo + half)
+            } else if y > y_hi {
+                ramp(half - y, half - y_hi)
+            } else {
+                p.support_height
+            }
+        };
+        let points = (0..=elements)
+            .map(|i| {
+                let y = -half + 2.0 * half * i as f64 / elements as f64;
+                Vector3::new(0.0, y, z_at(y))
+            })
+            .collect();
+        let mut rope = Rope::through(points, p.axial_stiffness, p.mass_per_length, ei, p.pretension);
+        rope.set_damping_ratio(p.axial_damping);
+        rope.set_gravity(p.gravity);
+        let n = rope.nodes();
+        // Bending springs on the nodes between pendant elements only: the end
+        // elements are the leads, whose rest length grows with the payout.
+        rope.bend_range = (2, n - 2);
+        let supports = Supports::new(&rope, &p.support_y, p.support_height, p.support_stiffness, p.support_damping);
+        let radius = p.radius();
+        let gear = if with_gear { Some(ArrestingGear::new(gear_params).map_err(gear_error)?) } else { None };
+        let lead_rest0 = rope.rest[0];
+        let mut unit = Self {
+            params: p,
+            gear_params,
+            deck: DeckContact::new(law(&p, &p.deck), p.deck_height, radius, n),
+            hook: HookContact::new(law(&p, &p.hook), geometry, radius, rope.elements()),
+            tires: std::array::from_fn(|_| TireContact::new(law(&p, &p.tire), radius, n)),
+            rope,
+            supports,
+            gear,
+            lead_rest0,
+            ledger: Ledger::default(),
+            contact_elastic: 0.0,
+            contact_stiffness: 0.0,
+        };
+        unit.contact_stiffness = [
+            unit.deck.law.max_stiffness(radius),
+            unit.hook.law.max_stiffness(radius),
+            unit.tires[0].law.max_stiffness(radius),
+            p.support_stiffness,
+        ]
+        .into_iter()
+        .fold(0.0, f64::max);
+        unit.settle(p.settle_time);
+        unit.ledger = Ledger { stored0: unit.stored().total(), ..Ledger::default() };
+        Ok(unit)
+    }
+
+    /// Dynamic relaxation onto the supports, ends held, no gear, s.
+    fn settle(&mut self, time: f64) {
+        if time <= 0.0 {
+            return;
+        }
+        let dt = self.stable_step();
+        let steps = (time / dt).ceil() as usize;
+        let gear = self.gear.take();
+        for _ in 0..steps {
+            self.rope.internal_forces();
+            self.external_forces(dt);
+            self.rope.step(dt, SETTLE_DAMPING);
+        }
+        self.gear = gear;
+        self.rope.v.iter_mut().for_each(|v| *v = Vector3::zeros());
+        self.rope.previous_step = 0.0;
+    }
+
+    /// Supports and deck (gravity is the rope's constant load); returns
+    /// their dissipation over `dt`.
+    fn external_forces(&mut self, dt: f64) -> (f64, f64) {
+        let supports = self.supports.apply(&mut self.rope) * dt;
+        let deck = self.deck.apply(&mut self.rope, dt);
+        (supports, deck)
+    }
+
+    /// The largest stable sub-step, s: the chain with its contact springs
+    /// (SAFETY_FACTOR of 2 / omega_max), the gear's own limit and max_substep.
+    pub fn stable_step(&self) -> f64 {
+        let mut dt = self.rope.stable_step(self.contact_stiffness).min(self.params.max_substep);
+        if let Some(g) = &self.gear {
+            dt = dt.min(g.stable_step());
+        }
+        dt
+    }
+
+    /// Node spacing at rest, m.
+    pub fn spacing(&self) -> f64 {
+        2.0 * self.gear_params.half_span / self.rope.elements() as f64
+    }
+
+    /// One sub-step of `dt` from the current state: loads at t_n from the
+    /// hook head and wheels as given, then the update.
+    pub fn substep(&mut self, dt: f64, head: Option<&HeadPose>, wheels: &[Option<Wheel>; 3]) -> Loads {
+        let mut loads = Loads::default();
+        self.rope.internal_forces();
+        let (ds, dd) = self.external_forces(dt);
+        self.ledger.dissipated_supports += ds;
+        self.ledger.dissipated_deck += dd;
+        let mut elastic = self.deck.elastic_energy;
+        if let Some(h) = head {
+            loads.head = self.hook.apply(&mut self.rope, h, dt);
+            self.ledger.dissipated_hook += loads.head.dissipated;
+            self.ledger.work_head -= (loads.head.force.dot(&h.v) + loads.head.moment.dot(&h.w)) * dt;
+            elastic += loads.head.elastic_energy;
+        }
+        let spacing = self.spacing();
+        for (k, w) in wheels.iter().enumerate() {
+            if let Some(w) = w {
+                let l = self.tires[k].apply(&mut self.rope, w, spacing, dt);
+                self.ledger.dissipated_tires += l.dissipated;
+                self.ledger.work_tires[k] -= (l.force.dot(&w.v) + l.moment.dot(&w.w)) * dt;
+                elastic += l.elastic_energy;
+                loads.wheels[k] = l;
+            }
+        }
+        self.contact_elastic = elastic;
+        let last = self.rope.elements() - 1;
+        // The pull is the force conjugate to the payout, -dU/du for the end
+        // element's U = EA (l - L)^2 / (2 L) with L = L0 + u: T (1 + eps / 2),
+        // the tension plus the strain energy the paid-out cable carries per
+        // metre. With T alone the pendant's ledger and the gear's differ by
+        // eps / 2 of the work (0.36 % over the point-mass arrest).
+        let ea = self.rope.ea;
+        let conjugate = |t: f64| t * (1.0 + 0.5 * t / ea);
+        let pull = [conjugate(self.rope.tension[0]), conjugate(self.rope.tension[last])];
+        self.ledger.dissipated_axial += self.rope.damper_power * dt;
+        self.ledger.dissipated_damping += self.rope.step(dt, self.params.mass_damping);
+        if let Some(g) = &mut self.gear {
+            let before = g.payout();
+            g.step(dt, pull);
+            let after = g.payout();
+            for i in 0..2 {
+                self.ledger.work_gear += pull[i] * (after[i] - before[i]);
+            }
+            self.rope.set_rest(0, self.lead_rest0 + after[0]);
+            self.rope.set_rest(last, self.lead_rest0 + after[1]);
+        }
+        loads
+    }
+
+    /// Energies stored now, J.
+    pub fn stored(&self) -> Stored {
+        Stored {
+            kinetic: self.rope.kinetic_energy(),
+            axial: self.rope.axial_energy(),
+            bending: self.rope.bending_energy(),
+            gravity: self.rope.gravity_energy(self.params.gravity),
+            supports: self.supports.energy(&self.rope),
+            contact: self.contact_elastic,
+        }
+    }
+
+    /// Total dissipation so far, J.
+    pub fn dissipated(&self) -> f64 {
+        let l = &self.ledger;
+        l.dissipated_damping
+            + l.dissipated_axial
+            + l.dissipated_supports
+            + l.dissipated_deck
+            + l.dissipated_hook
+            + l.dissipated_tires
+    }
+
+    /// Work in minus (stored change + dissipation + work into the gear), J:
+    /// zero for an exact ledger; the central difference's half-step kinetic
+    /// energy makes it oscillate at O(dt^2).
+    pub fn energy_residual(&self) -> f64 {
+        let l = &self.ledger;
+        let work_in = l.work_head + l.work_tires.iter().sum::<f64>();
+        work_in - (self.stored().total() - l.stored0) - self.dissipated() - l.work_gear
+    }
+}

@@ -1,0 +1,346 @@
+//! The pendant as a chain of 3-DoF lumped masses: tension-only axial springs
+//! (both levels) and, for `cable-fe`, discrete bending springs, integrated by
+//! the explicit central difference (seed eq. 1, section 3).
+//!
+//! Axial: element e between nodes e and e+1 with rest length L_e carries the
+//! tension T_e = EA (l_e - L_e) / L_e when l_e > L_e, else 0 (a rope takes no
+//! compression); stored energy EA (l_e - L_e)^2 / (2 L_e).
+//!
+//! Bending (the "equivalent discrete rod" of issue 6): at each interior node
+//! i the second difference b_i = x_{i-1} - 2 x_i + x_{i+1} stores
+//! EI |b_i|^2 / (2 L^3), the energy EI kappa^2 / 2 of the Euler-Bernoulli beam
+//! over one element with kappa = |b_i| / L^2. It is invariant under rigid
+//! motions (|b_i| is), zero on a straight, evenly stretched chain, linear in
+//! x (so exactly conservative), and its dispersion is the continuum's
+//! omega^2 = (T k^2 + EI k^4) / m up to the lattice's O((kL)^2) terms. Unlike
+//! the 6-DoF co-rotational beam of tailhook-mechanics it needs no rotations
+//! per node, which is what makes 1e8 element updates per second possible; a
+//! rope's torsion is not modelled (nothing here drives it).
+//!
+//! Axial damping (optional): a dashpot c_e = 2 xi_a sqrt(k_e m_r) in
+//! parallel with each taut element, xi_a the damping ratio of the element's
+//! own (highest) mode. It stands for the rope's inter-wire friction and,
+//! numerically, takes out the ringing a slack element makes when it snaps
+//! taut within one step (explicit integration overshoots such a snap by up
+//! to the relative node speed times dt, and with strains of a few per cent
+//! that energy error grows: a pluck of 3.8 % strain released from rest is
+//! unstable at 0.9 of the bar step without it). Its ratio falls with the
+//! wave number: xi(k) = xi_a sin(k L / 2), so waves of 20 elements and more
+//! see under 0.16 xi_a. Lagged (half-step) velocity: the step limit becomes
+//! (2 / omega)(sqrt(1 + xi_a^2) - xi_a), 0.95 of it at xi_a = 0.05.
+//!
+//! Integration: the half-step velocity form of tailhook-mechanics'
+//! `CentralDifference`, specialised to translations, with centred
+//! mass-proportional damping (stable for omega dt < 2 whatever alpha):
+//! v_{n+1/2} = ((1 - alpha h/2) v_{n-1/2} + h f_n / m) / (1 + alpha h/2),
+//! h = (dt_{n-1} + dt_n) / 2, x_{n+1} = x_n + dt_n v_{n+1/2}. Nodes with
+//! zero inverse mass are held: they keep their velocity and move with it
+//! (at rest: the sheave ends; moving: a kinematic driver in the tests).
+
+use nalgebra::Vector3;
+use serde::{Deserialize, Serialize};
+use tailhook_mechanics::central_difference::SAFETY_FACTOR;
+
+/// The chain's state and constants.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct Rope {
+    /// Node positions, deck frame, m.
+    pub x: Vec<Vector3<f64>>,
+    /// Node velocities at the last half step, m/s.
+    pub v: Vec<Vector3<f64>>,
+    /// Lumped node masses, kg.
+    pub mass: Vec<f64>,
+    /// 1 / mass, 1/kg; 0 for a held node.
+    pub inv_mass: Vec<f64>,
+    /// Element rest lengths, m (change them with [`Rope::set_rest`]).
+    pub rest: Vec<f64>,
+    /// Element stiffnesses EA / L_e, N/m.
+    pub stiffness: Vec<f64>,
+    /// Constant node loads (gravity), N, that [`Rope::internal_forces`]
+    /// starts from.
+    pub base_load: Vec<Vector3<f64>>,
+    /// Axial stiffness EA, N.
+    pub ea: f64,
+    /// Bending spring constant EI / L^3 at the nominal rest length L, N/m
+    /// (0: no bending, the `cable-string` level).
+    pub bending: f64,
+    /// Axial damping ratio xi_a of each element's own mode, 1 (0: none).
+    pub damping_ratio: f64,
+    /// Element dampers c_e = 2 xi_a sqrt(k_e m_r), N.s/m (k_e = EA / L_e,
+    /// m_r the reduced mass of the element's nodes).
+    pub damper: Vec<f64>,
+    /// Power the element dampers took out at the last evaluation, W.
+    #[serde(skip)]
+    pub damper_power: f64,
+    /// Interior nodes that carry a bending spring: lo..hi.
+    pub bend_range: (usize, usize),
+    /// Node loads of the current step (filled by the caller after
+    /// [`Rope::internal_forces`]), N.
+    #[serde(skip)]
+    pub force: Vec<Vector3<f64>>,
+    /// Element tensions of the last [`Rope::internal_forces`], N.
+    #[serde(skip)]
+    pub tension: Vec<f64>,
+    /// The previous step, s (0 before the first).
+    pub previous_step: f64,
+}
+
+impl Rope {
+    /// A straight chain of `elements` equal elements from `a` to `b` whose
+    /// rest length makes the tension `pretension` there; mass per unstretched
+    /// metre `m`, EA `ea` and bending stiffness `ei` (N.m2, 0 for none).
+    /// Both end nodes are held.
+    pub fn straight(
+        a: Vector3<f64>,
+        b: Vector3<f64>,
+        elements: usize,
+        ea: f64,
+        m: f64,
+        ei: f64,
+        pretension: f64,
+    ) -> Self {
+        assert!(elements >= 2, "a rope needs at least two elements");
+        let x = (0..=elements).map(|i| a + (b - a) * (i as f64 / elements as f64)).collect();
+        Self::through(x, ea, m, ei, pretension)
+    }
+
+    /// A chain through the points `x` whose element rest lengths make the
+    /// tension `pretension` in that shape; masses lumped from the rest
+    /// lengths (half an element to each node); both end nodes held.
+    pub fn through(x: Vec<Vector3<f64>>, ea: f64, m: f64, ei: f64, pretension: f64) -> Self {
+        let n = x.len();
+        assert!(n >= 3, "a rope needs at least two elements");
+        let rest: Vec<f64> = (0..n - 1).map(|e| (x[e + 1] - x[e]).norm() / (1.0 + pretension / ea)).collect();
+        let mut mass = vec![0.0; n];
+        for (e, l) in rest.iter().enumerate() {
+            mass[e] += 0.5 * m * l;
+            mass[e + 1] += 0.5 * m * l;
+        }
+        let mut inv_mass: Vec<f64> = mass.iter().map(|m| 1.0 / m).collect();
+        inv_mass[0] = 0.0;
+        inv_mass[n - 1] = 0.0;
+        let nominal = rest.iter().sum::<f64>() / rest.len() as f64;
+        Self {
+            v: vec![Vector3::zeros(); n],
+            mass,
+            inv_mass,
+            ea,
+            bending: ei / nominal.powi(3),
+            bend_range: (1, n - 1),
+            force: vec![Vector3::zeros(); n],
+            tension: vec![0.0; rest.len()],
+            damping_ratio: 0.0,
+            damper: vec![0.0; rest.len()],
+            damper_power: 0.0,
+            stiffness: rest.iter().map(|l| ea / l).collect(),
+            base_load: vec![Vector3::zeros(); n],
+            rest,
+            x,
+            previous_step: 0.0,
+        }
+    }
+
+    /// Sets the axial damping ratio and recomputes every element damper.
+    pub fn set_damping_ratio(&mut self, xi: f64) {
+        self.damping_ratio = xi;
+        for e in 0..self.rest.len() {
+            self.update_damper(e);
+        }
+    }
+
+    /// Sets element `e`'s rest length (m) with its stiffness and damper.
+    pub fn set_rest(&mut self, e: usize, length: f64) {
+        self.rest[e] = length;
+        self.stiffness[e] = self.ea / length;
+        self.update_damper(e);
+    }
+
+    /// Sets the constant load of gravity `g` (m/s2, along -z) on every node.
+    pub fn set_gravity(&mut self, g: f64) {
+        for (b, m) in self.base_load.iter_mut().zip(&self.mass) {
+            *b = Vector3::new(0.0, 0.0, -m * g);
+        }
+    }
+
+    /// Recomputes element `e`'s damper (after its rest length changed).
+    fn update_damper(&mut self, e: usize) {
+        let (a, b) = (self.mass[e], self.mass[e + 1]);
+        let reduced = a * b / (a + b);
+        self.damper[e] = 2.0 * self.damping_ratio * (self.ea / self.rest[e] * reduced).sqrt();
+    }
+
+    pub fn nodes(&self) -> usize {
+        self.x.len()
+    }
+
+    pub fn elements(&self) -> usize {
+        self.rest.len()
+    }
+
+    /// Restores the scratch arrays after deserialization.
+    pub fn ensure_scratch(&mut self) {
+        if self.force.len() != self.x.len() || self.tension.len() != self.rest.len() {
+            self.force.resize(self.x.len(), Vector3::zeros());
+            self.tension.resize(self.rest.len(), 0.0);
+        }
+    }
+
+    /// Resets the loads to the constant loads plus the element forces at
+    /// the current positions, and records the element tensions.
+    ///
+    /// One sweep over the elements: each element's force goes to its left
+    /// node (whose sum is then complete) and is carried to the right node,
+    /// so every node's load is written once; one square root and one
+    /// division per element.
+    pub fn internal_forces(&mut self) {
+        self.ensure_scratch();
+        let n = self.x.len();
+        let x = &self.x[..n];
+        let v = &self.v[..n];
+        let f = &mut self.force[..n];
+        let base = &self.base_load[..n];
+        let ne = n - 1;
+        let (stiffness, rest, damper, tension) =
+            (&self.stiffness[..ne], &self.rest[..ne], &self.damper[..ne], &mut self.tension[..ne]);
+        let damped = self.damping_ratio > 0.0;
+        let mut power = 0.0;
+        let mut carry = Vector3::zeros();
+        for e in 0..ne {
+            let d = x[e + 1] - x[e];
+            let l = d.norm();
+            let stretch = l - rest[e];
+            let mut fe = Vector3::zeros();
+            if stretch > 0.0 {
+                let t = stiffness[e] * stretch;
+                tension[e] = t;
+                let inv_l = 1.0 / l;
+                let mut total = t;
+                if damped {
+                    // Extension rate from the half-step velocities; the
+                    // total stays tension-only.
+                    let rate = d.dot(&(v[e + 1] - v[e])) * inv_l;
+                    let fd = (damper[e] * rate).max(-t);
+                    power += fd * rate;
+                    total += fd;
+                }
+                fe = d * (total * inv_l);
+            } else {
+                tension[e] = 0.0;
+            }
+            f[e] = base[e] + carry + fe;
+            carry = -fe;
+        }
+        f[ne] = base[ne] + carry;
+        self.damper_power = power;
+        if self.bending > 0.0 {
+            let k = self.bending;
+            let (lo, hi) = self.bend_range;
+            for i in lo..hi {
+                let b = (x[i - 1] + x[i + 1] - x[i] * 2.0) * k;
+                f[i - 1] -= b;
+                f[i] += b * 2.0;
+                f[i + 1] -= b;
+            }
+        }
+    }
+
+    /// One central difference step of `dt` under the loads in `force`, with
+    /// mass-proportional damping `alpha` (1/s). Returns the energy the
+    /// damping removed, J (the centred velocity times the damping force).
+    pub fn step(&mut self, dt: f64, alpha: f64) -> f64 {
+        let h = 0.5 * (self.previous_step + dt);
+        self.previous_step = dt;
+        let n = self.x.len();
+        let (x, v, f, w) = (&mut self.x[..n], &mut self.v[..n], &self.force[..n], &self.inv_mass[..n]);
+        if alpha == 0.0 {
+            // A held node (w = 0) keeps its velocity and moves with it.
+            for i in 0..n {
+                v[i] += f[i] * (h * w[i]);
+                x[i] += v[i] * dt;
+            }
+            return 0.0;
+        }
+        let a = 0.5 * alpha * h;
+        let (keep, scale) = ((1.0 - a) / (1.0 + a), h / (1.0 + a));
+        let mut damped = 0.0;
+        for i in 0..n {
+            if w[i] == 0.0 {
+                x[i] += v[i] * dt;
+                continue;
+            }
+            let v0 = v[i];
+            let v1 = v0 * keep + f[i] * (scale * w[i]);
+            let vc = 0.5 * (v0 + v1);
+            damped += alpha * self.mass[i] * vc.norm_squared() * h;
+            v[i] = v1;
+            x[i] += v1 * dt;
+        }
+        damped
+    }
+
+    /// Kinetic energy with the half-step velocities, J.
+    pub fn kinetic_energy(&self) -> f64 {
+        self.v
+            .iter()
+            .zip(&self.inv_mass)
+            .zip(&self.mass)
+            .filter(|((_, w), _)| **w > 0.0)
+            .map(|((v, _), m)| 0.5 * m * v.norm_squared())
+            .sum()
+    }
+
+    /// Axial strain energy, J.
+    pub fn axial_energy(&self) -> f64 {
+        (0..self.rest.len())
+            .map(|e| {
+                let l = (self.x[e + 1] - self.x[e]).norm();
+                let s = (l - self.rest[e]).max(0.0);
+                0.5 * self.ea * s * s / self.rest[e]
+            })
+            .sum()
+    }
+
+    /// Bending strain energy, J.
+    pub fn bending_energy(&self) -> f64 {
+        let (lo, hi) = self.bend_range;
+        (lo..hi).map(|i| 0.5 * self.bending * (self.x[i - 1] + self.x[i + 1] - self.x[i] * 2.0).norm_squared()).sum()
+    }
+
+    /// Gravitational potential energy m g z of the free nodes, J.
+    pub fn gravity_energy(&self, g: f64) -> f64 {
+        self.x
+            .iter()
+            .zip(&self.mass)
+            .zip(&self.inv_mass)
+            .filter(|(_, w)| **w > 0.0)
+            .map(|((x, m), _)| m * g * x.z)
+            .sum()
+    }
+
+    /// Highest circular frequency bound of the chain alone (Gershgorin over
+    /// the lumped stiffness): per node, 2 (k_left + k_right) / m from the
+    /// axial springs plus 16 EI / (L^3 m) from the bending stencil
+    /// (coefficients 1, -2, 1 convolved: row sum 16), rad/s.
+    pub fn max_frequency(&self) -> f64 {
+        let mut w2 = 0.0f64;
+        for i in 0..self.x.len() {
+            if self.inv_mass[i] == 0.0 {
+                continue;
+            }
+            let k_left = if i > 0 { self.ea / self.rest[i - 1] } else { 0.0 };
+            let k_right = if i < self.rest.len() { self.ea / self.rest[i] } else { 0.0 };
+            let w = (2.0 * (k_left + k_right) + 16.0 * self.bending) * self.inv_mass[i];
+            w2 = w2.max(w);
+        }
+        w2.sqrt()
+    }
+
+    /// The stable step with `extra_stiffness` (N/m) of contact springs on the
+    /// lightest free node, with the solver's safety factor, s.
+    pub fn stable_step(&self, extra_stiffness: f64) -> f64 {
+        let w_max = self.inv_mass.iter().copied().fold(0.0, f64::max);
+        let w = (self.max_frequency().powi(2) + extra_stiffness * w_max).sqrt();
+        let xi = self.damping_ratio;
+        SAFETY_FACTOR * 2.0 / w * ((1.0 + xi * xi).sqrt() - xi)
+    }
+}

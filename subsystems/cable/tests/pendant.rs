@@ -1,0 +1,152 @@
+//! The pendant on its supports: static shape against the catenary, energy
+//! conservation without damping, and the refusal of bad parameters.
+
+use tailhook_arresting_gear::ArrestingGearParams;
+use tailhook_cable::params::CableParams;
+use tailhook_cable::{CableString, Pendant};
+use tailhook_interfaces::contact_geometry::HeadGeometry;
+use tailhook_interfaces::harness::UnitHarness;
+
+#[test]
+fn static_sag_between_supports_matches_the_catenary() {
+    // Settled long enough that the slowest span mode (about 15 rad/s at
+    // alpha = 30 1/s) has decayed by e^-20 or more.
+    let p = CableParams { settle_time: 3.0, ..CableParams::default() };
+    let pendant = Pendant::new(p, ArrestingGearParams::default(), HeadGeometry::default(), false, false).unwrap();
+    let rope = &pendant.rope;
+    let (a, b) = (pendant.supports.node[1], pendant.supports.node[2]);
+    let mid = (a + b) / 2;
+    let (za, zb, zm) = (rope.x[a].z, rope.x[b].z, rope.x[mid].z);
+    let sag = 0.5 * (za + zb) - zm;
+    // The horizontal tension H is constant along an unloaded span; the
+    // weight per lab metre is m0 g / (1 + eps).
+    let mut r = rope.clone();
+    r.internal_forces();
+    let e = mid;
+    let d = r.x[e + 1] - r.x[e];
+    let h = r.tension[e] * d.y.abs() / d.norm();
+    let eps = d.norm() / r.rest[e] - 1.0;
+    let w = p.mass_per_length * p.gravity / (1.0 + eps);
+    let span = rope.x[b].y - rope.x[a].y;
+    let catenary = h / w * ((w * span / (2.0 * h)).cosh() - 1.0);
+    let err = (sag - catenary).abs() / catenary;
+    println!(
+        "sag between supports 2-3 (span {span:.3} m, H = {h:.1} N): {:.3} mm vs catenary {:.3} mm, error {:.3} %; \
+         cable bottom at mid-span {:.1} mm, support forces {:?}",
+        1e3 * sag,
+        1e3 * catenary,
+        100.0 * err,
+        1e3 * (zm - p.radius()),
+        pendant.supports.force
+    );
+    // 1 % as issue 6 asks: the lumped chain's polygon lies on the parabola
+    // through its vertices (equal nodal loads), which departs from the
+    // catenary by (w s / H)^2 / 48 ~ 1e-4 here.
+    assert!(err < 0.01, "sag error {err}");
+    // The Navy limit: cable bottom at least 51 mm above the deck at its lowest point.
+    assert!(zm - p.radius() > 0.051);
+}
+
+/// Drops the pendant (string or fe) from level with the saddles onto its
+/// supports and the deck with every dissipation off, and returns the
+/// largest |energy residual| over the largest kinetic energy.
+fn energy_drift(bending: bool) -> (f64, f64) {
+    let mut p = CableParams { settle_time: 0.0, support_damping: 0.0, axial_damping: 0.0, ..CableParams::default() };
+    p.deck.damping_ratio = 0.0;
+    p.deck.friction = 0.0;
+    let mut pendant = Pendant::new(p, ArrestingGearParams::default(), HeadGeometry::default(), bending, false).unwrap();
+    let dt = pendant.stable_step();
+    let steps = (0.5 / dt) as usize;
+    let (mut worst, mut peak) = (0.0f64, 0.0f64);
+    for _ in 0..steps {
+        pendant.substep(dt, None, &[None, None, None]);
+        worst = worst.max(pendant.energy_residual().abs());
+        peak = peak.max(pendant.stored().kinetic);
+    }
+    (worst, peak)
+}
+
+#[test]
+fn energy_is_conserved_without_damping() {
+    for bending in [false, true] {
+        let (worst, peak) = energy_drift(bending);
+        println!(
+            "energy ({}): largest |residual| {worst:.3e} J over 0.5 s, peak kinetic {peak:.3e} J, ratio {:.2e}",
+            if bending { "cable-fe" } else { "cable-string" },
+            worst / peak
+        );
+        // The central difference conserves a shadow energy; the half-step
+        // kinetic energy differs from it by O(omega dt) of the fastest
+        // excited mode's share, and the penalty contacts' on/off switching
+        // adds O(dt) per impact: 1 % of the peak kinetic energy bounds both.
+        assert!(worst < 0.01 * peak, "residual {worst} J vs peak kinetic {peak} J");
+    }
+}
+
+fn init_error(set: impl Fn(&mut UnitHarness<CableString>)) -> String {
+    let mut h = UnitHarness::<CableString>::new();
+    h.set("settle_time", 0.0);
+    set(&mut h);
+    h.initialize().expect_err("bad parameter accepted").message
+}
+
+#[test]
+fn bad_parameters_are_refused_with_the_parameter_named() {
+    let e = init_error(|h| h.set("axial_stiffness", 0.0));
+    assert!(e.contains("\"axial_stiffness\" = 0") && e.contains("EA > 0"), "{e}");
+    let e = init_error(|h| h.set("axial_stiffness", -4e7));
+    assert!(e.contains("\"axial_stiffness\""), "{e}");
+    let e = init_error(|h| h.set("support_y[1]", -18.5));
+    assert!(e.contains("\"support_y[1]\" = -18.5") && e.contains("inside the span"), "{e}");
+    let e = init_error(|h| h.set("gear.half_span", 10.0));
+    assert!(e.contains("\"support_y[1]\" = -10.8"), "supports outside a narrower span: {e}");
+    let e = init_error(|h| h.set_integer("gear.reeving_ratio", 0));
+    assert!(e.contains("\"gear.reeving_ratio\" = 0"), "{e}");
+    let e = init_error(|h| h.set("mass_per_length", f64::NAN));
+    assert!(e.contains("\"mass_per_length\""), "{e}");
+    let e = init_error(|h| h.set("head_capsule[2].radius", 0.0));
+    assert!(e.contains("head_capsule[2]"), "{e}");
+}
+
+#[test]
+fn the_cable_slaps_the_deck_and_rebounds() {
+    // Seed fig. 15: a wave drives the cable onto the deck and it rebounds.
+    // The settled span between supports 2 and 3 is thrown down at 3 m/s; the
+    // deck's penalty law must stop it (the bottom stays within 5 mm of the
+    // deck surface: the 1e7 N/m penalty under a 0.22 kg node at 3 m/s
+    // gives v sqrt(m/k) = 0.4 mm plus the span's tension pulling down), take
+    // energy out (damping ratio 0.2) and let it rebound: the stretched span
+    // springs back up off the deck.
+    let p = CableParams::default();
+    let mut pendant = Pendant::new(p, ArrestingGearParams::default(), HeadGeometry::default(), true, false).unwrap();
+    let (a, b) = (pendant.supports.node[1], pendant.supports.node[2]);
+    let mid = (a + b) / 2;
+    for i in a + 1..b {
+        pendant.rope.v[i].z = -3.0;
+    }
+    let dt = pendant.stable_step();
+    let (mut lowest, mut peak_deck, mut rebound, mut lift) = (f64::INFINITY, 0.0f64, 0.0f64, 0.0f64);
+    let mut touched = false;
+    for _ in 0..(0.1 / dt) as usize {
+        pendant.substep(dt, None, &[None, None, None]);
+        let z = pendant.rope.x[mid].z - p.radius();
+        lowest = lowest.min(z);
+        peak_deck = peak_deck.max(pendant.deck.normal_force);
+        touched |= z < 0.0;
+        if touched {
+            rebound = rebound.max(pendant.rope.v[mid].z);
+            lift = lift.max(z);
+        }
+    }
+    println!(
+        "deck slap: lowest mid-span bottom {:.2} mm, peak deck force {peak_deck:.0} N, rebound speed {rebound:.2} m/s, \
+         lifts {:.1} mm off the deck, deck dissipated {:.2} J",
+        1e3 * lowest,
+        1e3 * lift,
+        pendant.ledger.dissipated_deck
+    );
+    assert!(touched && lowest > -5e-3, "lowest {lowest}");
+    assert!(peak_deck > 100.0);
+    assert!(rebound > 0.1 && lift > 0.01, "rebound {rebound} m/s, lift {lift} m");
+    assert!(pendant.ledger.dissipated_deck > 0.0);
+}

@@ -1,0 +1,81 @@
+//! The point-mass arrest of issue 6 (scenarios/validation/arrest_point_mass.toml):
+//! a 16.5 t mass with a hook head at 60 m/s and 137 kN thrust engages the
+//! pendant centre (cable-string with the MK7-3 gear) and is stopped within
+//! the MK7 rating, at a carrier-like mean deceleration, with every tension
+//! below its breaking strength and the energy ledger closed.
+//!
+//! Only the plugins this run loads are built (`cargo build -p`), not the
+//! whole workspace.
+
+use serde_json::Value;
+use std::path::PathBuf;
+use std::process::Command;
+use tailhook_tests::{profile_dir, workspace_root};
+
+/// Builds the cable, point-mass and master packages in this test's profile
+/// and returns the `tailhook` binary.
+fn binary() -> PathBuf {
+    let dir = profile_dir();
+    let mut cmd = Command::new(env!("CARGO"));
+    cmd.current_dir(workspace_root())
+        .args(["build", "--quiet", "-p", "unit-cable-string", "-p", "unit-point-mass", "-p", "tailhook-master"])
+        .arg("--target-dir")
+        .arg(dir.parent().expect("target folder"));
+    if dir.file_name().and_then(|n| n.to_str()) == Some("release") {
+        cmd.arg("--release");
+    }
+    assert!(cmd.status().expect("cargo runs").success(), "building the plugins failed");
+    dir.join(format!("tailhook{}", std::env::consts::EXE_SUFFIX))
+}
+
+fn metric(s: &Value, name: &str) -> f64 {
+    s["metrics"][name].as_f64().unwrap_or_else(|| panic!("summary.json has no metric {name}: {}", s["metrics"]))
+}
+
+#[test]
+fn point_mass_arrest_stops_within_the_mk7_rating_with_the_ledger_closed() {
+    let out = tempfile::tempdir().unwrap();
+    let scenario = workspace_root().join("scenarios/validation/arrest_point_mass.toml");
+    let status = Command::new(binary())
+        .args(["--quiet", "run"])
+        .arg(&scenario)
+        .arg("--out")
+        .arg(out.path())
+        .status()
+        .expect("tailhook runs");
+    assert!(status.success(), "the arrest run failed");
+    let s: Value = serde_json::from_str(&std::fs::read_to_string(out.path().join("summary.json")).unwrap()).unwrap();
+    let m = |n: &str| metric(&s, n);
+    println!("{:#}", s["metrics"]);
+    // MK7 rating: stopped within 344 ft (104 m).
+    assert!(m("runout_m") > 50.0 && m("runout_m") <= 104.0, "runout {}", m("runout_m"));
+    assert!(m("arrest_time_s") > 1.0 && m("arrest_time_s") < 4.0, "arrest time {}", m("arrest_time_s"));
+    // Mean deceleration of a carrier arrest, issue 6: 1.8-2.5 g.
+    assert!((1.8..=2.5).contains(&m("mean_decel_g")), "mean deceleration {} g", m("mean_decel_g"));
+    // Breaking strengths: pendant 700 kN (cable-string default, the low end
+    // of 650-800 kN), purchase cable 956 kN (polyester core).
+    assert!(m("peak_pendant_tension_n") < 700e3, "pendant {}", m("peak_pendant_tension_n"));
+    assert!(m("peak_purchase_tension_n") < 956e3, "purchase {}", m("peak_purchase_tension_n"));
+    // The engine takes most of the energy.
+    let kinetic0 = 0.5 * 16500.0 * 60.0 * 60.0;
+    let supplied = kinetic0 - m("final_mass_energy_j") + m("thrust_work_j");
+    assert!(m("energy_absorbed_engine_j") > 0.5 * supplied);
+    // Ledger: kinetic energy lost + thrust work = what the gear holds and
+    // dissipated (engine, dampers, friction, strain, gas, its kinetic
+    // energy) + the pendant's stored change and dissipation. 1 % as issue 6
+    // asks; measured 5e-6 (the gear's and the pendant's O(dt) residuals and
+    // the coupling error of the energy audit).
+    let absorbed = m("energy_absorbed_engine_j")
+        + m("gear_damper_dissipated_j")
+        + m("gear_friction_dissipated_j")
+        + m("gear_strain_j")
+        + m("gear_gas_j")
+        + m("gear_kinetic_j")
+        + m("cable_stored_change_j")
+        + m("cable_dissipated_j");
+    let gap = (supplied - absorbed).abs() / supplied;
+    println!("ledger: supplied {supplied:.0} J, absorbed {absorbed:.0} J, gap {:.3} %", 100.0 * gap);
+    assert!(gap < 0.01, "ledger gap {gap}");
+    let coupling = s["coupling_energy_error_j"].as_f64().unwrap();
+    assert!(coupling.abs() < 1e-3 * supplied, "coupling energy error {coupling} J");
+}
