@@ -26,6 +26,11 @@ pub struct WheelPorts {
     /// Outputs: normal force and touch flag.
     pub force: RealRef,
     pub touch: RealRef,
+    /// 1 no contact so far, 2 touched (tread or side wall only), 3 ran over
+    /// (the cable went under the footprint); latched.
+    pub interaction: RealRef,
+    /// Time of the first touch, s (-1: none yet).
+    pub first_touch_time: RealRef,
 }
 
 /// Output handles besides the nodes.
@@ -125,6 +130,18 @@ fn declare_wheel(t: &mut VariableTable, name: &str) -> WheelPorts {
         spin_rate: inp(t, "spin_rate", "rad/s", "absolute spin about the axle frame's y axis"),
         force: t.output(&format!("{name}_force"), "N", &format!("tire-cable normal force on {name}")),
         touch: t.output(&format!("{name}_touch"), "1", &format!("1 while {name} touches the cable, else 0")),
+        interaction: t.output(
+            &format!("{name}_interaction"),
+            "1",
+            &format!(
+                "{name} and the cable so far: 1 none, 2 touch (tread or side wall), 3 rollover (under the footprint)"
+            ),
+        ),
+        first_touch_time: t.output(
+            &format!("{name}_first_touch_time"),
+            "s",
+            &format!("time {name} first touched the cable (-1: not yet)"),
+        ),
     }
 }
 

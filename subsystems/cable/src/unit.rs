@@ -47,6 +47,10 @@ pub struct CableCore {
     last_head_force: Vector3<f64>,
     arrest: Arrest,
     substeps: usize,
+    /// Per wheel: 0 no contact yet, 1 touched, 2 ran over (latched), and the
+    /// time of the first touch, s.
+    interaction: [u8; 3],
+    first_touch: [Option<f64>; 3],
 }
 
 fn quaternion(q: [f64; 4]) -> Option<UnitQuaternion<f64>> {
@@ -98,7 +102,14 @@ impl CableCore {
         let (params, gear, with_gear) = read(ports, values)?;
         let geometry = read_head_geometry(&ports.geometry, values);
         let pendant = Pendant::new(params, gear, geometry, bending, with_gear)?;
-        let core = Self { pendant, last_head_force: Vector3::zeros(), arrest: Arrest::default(), substeps: 0 };
+        let core = Self {
+            pendant,
+            last_head_force: Vector3::zeros(),
+            arrest: Arrest::default(),
+            substeps: 0,
+            interaction: [0; 3],
+            first_touch: [None; 3],
+        };
         core.write(ports, values, &Loads::default(), core.pendant.stable_step());
         Ok(core)
     }
@@ -155,6 +166,7 @@ impl CableCore {
                 s.force += w.force * frac;
                 s.moment += w.moment * frac;
                 s.normal = s.normal.max(w.normal);
+                s.footprint |= w.footprint;
             }
         }
         if point_weight > 0.0 {
@@ -166,6 +178,12 @@ impl CableCore {
         self.substeps = n;
         self.last_head_force = sum.head.force;
         self.track_arrest(ports, io, sum.head.normal > 0.0);
+        for (k, w) in sum.wheels.iter().enumerate() {
+            if w.normal > 0.0 {
+                self.first_touch[k].get_or_insert(io.t + h);
+                self.interaction[k] = self.interaction[k].max(if w.footprint { 2 } else { 1 });
+            }
+        }
         self.write(ports, io.values, &sum, dt);
         Ok(())
     }
@@ -252,6 +270,10 @@ impl CableCore {
             v.set_vec3(&w.node.m, l.moment.into());
             v.set_real(w.force, l.normal);
             v.set_real(w.touch, if l.normal > 0.0 { 1.0 } else { 0.0 });
+        }
+        for (k, w) in ports.wheels.iter().enumerate() {
+            v.set_real(w.interaction, f64::from(self.interaction[k]) + 1.0);
+            v.set_real(w.first_touch_time, self.first_touch[k].unwrap_or(-1.0));
         }
         v.set_real(o.deck_force, p.deck.normal_force);
         for (r, f) in o.support_force.iter().zip(&p.supports.force) {

@@ -25,9 +25,17 @@ struct Run {
     /// Arrival times at 1 m and 2 m from the wheel, s (from first touch).
     arrival: [f64; 2],
     tension: f64,
+    /// The wheel's interaction code at the end (1 none, 2 touch, 3 rollover).
+    interaction: f64,
 }
 
 fn roll<U: Unit>(core: fn(&U) -> &CableCore) -> Run {
+    roll_at(core, |_| LOADED, LOADED)
+}
+
+/// The wheel rolls across with loaded radius `loaded`, its centre at the
+/// height `z` gives from the settled cable's height under it.
+fn roll_at<U: Unit>(core: fn(&U) -> &CableCore, z: impl Fn(f64) -> f64, loaded: f64) -> Run {
     let mut h = UnitHarness::<U>::new();
     // gear_enabled, the unit's only Boolean: ends held (the rollover does
     // not need the engine).
@@ -41,20 +49,27 @@ fn roll<U: Unit>(core: fn(&U) -> &CableCore) -> Run {
     let under = node_near(Y_WHEEL);
     let rope = |h: &UnitHarness<U>| core(h.unit.as_ref().expect("initialized")).pendant.rope.x.clone();
     let z0: Vec<f64> = rope(&h).iter().map(|x| x.z).collect();
+    let z = z(z0[under]);
     let tension = h.get("tension_centre");
     let x0 = -1.0;
     let dt = 1e-4;
-    let mut run =
-        Run { lowest_gap: f64::INFINITY, peak_deck_force: 0.0, peak_tire_force: 0.0, arrival: [f64::NAN; 2], tension };
+    let mut run = Run {
+        lowest_gap: f64::INFINITY,
+        peak_deck_force: 0.0,
+        peak_tire_force: 0.0,
+        arrival: [f64::NAN; 2],
+        tension,
+        interaction: 0.0,
+    };
     let mut touch = None;
     for k in 0..800 {
         let t = k as f64 * dt;
-        h.set_vec(&format!("{w}.r"), &[x0 + SPEED * t, Y_WHEEL, LOADED]);
+        h.set_vec(&format!("{w}.r"), &[x0 + SPEED * t, Y_WHEEL, z]);
         h.set_vec(&format!("{w}.q"), &[1.0, 0.0, 0.0, 0.0]);
         h.set_vec(&format!("{w}.v"), &[SPEED, 0.0, 0.0]);
         h.set_derivatives(&format!("{w}.r[1]"), [SPEED, 0.0]);
         h.set(&format!("{w}.outer_radius[1]"), R0);
-        h.set(&format!("{w}.loaded_radius[1]"), LOADED);
+        h.set(&format!("{w}.loaded_radius[1]"), loaded);
         h.set(&format!("{w}.width[1]"), WIDTH);
         h.set(&format!("{w}.spin_rate[1]"), SPEED / LOADED);
         h.step(dt).unwrap();
@@ -76,6 +91,7 @@ fn roll<U: Unit>(core: fn(&U) -> &CableCore) -> Run {
             }
         }
     }
+    run.interaction = h.get(&format!("{w}_interaction"));
     run
 }
 
@@ -109,4 +125,17 @@ fn a_rolling_tire_presses_the_cable_to_the_deck_and_a_bending_wave_travels() {
     // sqrt(T0/m) too: the tire's push raises the tension locally, as in the
     // transverse impact test, so T0 is no reference for it.)
     assert!(fe.arrival[0] < string.arrival[0] && fe.arrival[1] < string.arrival[1]);
+}
+
+/// The wheel on the deck runs over the cable (code 3, rollover); an
+/// airborne wheel (loaded radius = outer radius) whose tread dips 10 mm into
+/// the settled cable only brushes it (code 2, touch); one 0.5 m up
+/// never touches (code 1).
+#[test]
+fn rollover_touch_and_clear_are_told_apart() {
+    let core: fn(&CableFe) -> &CableCore = |u| &u.0;
+    assert_eq!(roll(core).interaction, 3.0);
+    let radius = 0.0349 / 2.0;
+    assert_eq!(roll_at(core, |cable| cable + radius + R0 - 0.01, R0).interaction, 2.0);
+    assert_eq!(roll_at(core, |cable| cable + radius + R0 + 0.5, R0).interaction, 1.0);
 }

@@ -48,6 +48,11 @@ pub struct WheelLoad {
     pub normal: f64,
     pub dissipated: f64,
     pub elastic_energy: f64,
+    /// Whether a node was under the footprint (its penetration was through
+    /// the flat) of a tire standing on the deck (deflected by more than
+    /// 1 mm): the wheel runs over the cable rather than brushing it with its
+    /// tread or side wall. An airborne wheel has no footprint.
+    pub footprint: bool,
 }
 
 #[derive(Debug, Clone, Serialize, Deserialize)]
@@ -62,8 +67,9 @@ impl TireContact {
         Self { law, radius, state: vec![TangentialState::default(); nodes] }
     }
 
-    /// Penetration and normal (out of the wheel) of a node at `p`.
-    fn penetration(&self, wheel: &Wheel, p: &Vector3<f64>) -> Option<(f64, Vector3<f64>)> {
+    /// Penetration, normal (out of the wheel) and whether through the
+    /// footprint, of a node at `p`.
+    fn penetration(&self, wheel: &Wheel, p: &Vector3<f64>) -> Option<(f64, Vector3<f64>, bool)> {
         let a = wheel.rot.column(1).into_owned();
         let d = p - wheel.centre;
         let s = d.dot(&a);
@@ -82,14 +88,14 @@ impl TireContact {
         if flat <= 0.0 {
             return None;
         }
-        let (pen, n) = if side <= tread && side <= flat {
-            (side, a * s.signum())
+        let (pen, n, footprint) = if side <= tread && side <= flat {
+            (side, a * s.signum(), false)
         } else if flat <= tread {
-            (flat, down.into_inner())
+            (flat, down.into_inner(), true)
         } else {
-            (tread, if rho_n > 1e-12 { rho / rho_n } else { down.into_inner() })
+            (tread, if rho_n > 1e-12 { rho / rho_n } else { down.into_inner() }, false)
         };
-        Some((pen, n))
+        Some((pen, n, footprint))
     }
 
     /// Adds the wheel's forces to the rope's loads for a step of `dt` and
@@ -108,7 +114,7 @@ impl TireContact {
             } else {
                 None
             };
-            let Some((pen, n)) = inside.filter(|_| rope.inv_mass[i] > 0.0) else {
+            let Some((pen, n, footprint)) = inside.filter(|_| rope.inv_mass[i] > 0.0) else {
                 if self.state[i] != TangentialState::default() {
                     self.state[i] = TangentialState::default();
                 }
@@ -125,6 +131,7 @@ impl TireContact {
             out.normal += c.normal;
             out.dissipated += -c.viscous * normal.dot(&point.relative_velocity) * dt + c.friction_work;
             out.elastic_energy += c.elastic_energy;
+            out.footprint |= footprint && c.normal > 0.0 && wheel.loaded_radius < wheel.outer_radius - 1e-3;
         }
         out
     }
