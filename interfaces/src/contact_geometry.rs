@@ -45,13 +45,27 @@ pub struct HeadGeometry {
 }
 
 impl Default for HeadGeometry {
-    /// An X-47B-class hook point [E, engineering estimate]: a 30 mm radius
-    /// head ending in the tip sphere, a 22 mm radius groove (throat) above
-    /// it that a 17.5 mm radius pendant sits in, a 40 mm radius head-shank
-    /// junction, then the 45 mm radius shank tube.
+    /// An X-47B-class hook point [E, engineering estimate]: the head, a
+    /// 25 mm radius lip from the hook point curling 60 mm towards the pivot
+    /// and 60 mm forward (head frame -z, the side that meets the pendant);
+    /// the groove (throat) behind it along the shank line, 20 mm radius,
+    /// where a 17.5 mm radius pendant sits, held by the lip; then the 40 mm
+    /// radius head-shank junction and the 45 mm radius shank tube.
+    ///
+    /// Why the lip: a straight chain lets an engaged pendant slide along the
+    /// shank and off past the hook point, because the arresting pull has a
+    /// component towards the point whenever the shank trails (seen: the
+    /// engagement scenario lost the pendant 50 ms after catching it).
     fn default() -> Self {
-        let cap = |a: f64, b: f64, radius: f64| Capsule { a: [a, 0.0, 0.0], b: [b, 0.0, 0.0], radius };
-        Self { capsules: [cap(0.0, 0.08, 0.03), cap(0.08, 0.16, 0.022), cap(0.16, 0.26, 0.04), cap(0.26, 1.0, 0.045)] }
+        let cap = |a: [f64; 3], b: [f64; 3], radius: f64| Capsule { a, b, radius };
+        Self {
+            capsules: [
+                cap([0.0, 0.0, 0.0], [0.02, 0.0, -0.1], 0.025),
+                cap([0.03, 0.0, 0.0], [0.12, 0.0, 0.0], 0.02),
+                cap([0.12, 0.0, 0.0], [0.26, 0.0, 0.0], 0.04),
+                cap([0.26, 0.0, 0.0], [1.0, 0.0, 0.0], 0.045),
+            ],
+        }
     }
 }
 

@@ -30,8 +30,19 @@ struct Metric {
     /// threshold, and the signal's value when the open interval began.
     armed: bool,
     interval_start: Option<f64>,
-    /// For label: the names of the codes.
+    /// For label: the names of the codes, and the metric whose time to
+    /// take the code at.
     labels: Vec<String>,
+    at_metric: Option<usize>,
+    /// For max-within: the window, s, and the trigger time.
+    window: f64,
+    trigger: Option<f64>,
+    /// For max-drop-rate: the factor and the recent (t, x) history.
+    scale: f64,
+    history: std::collections::VecDeque<(f64, f64)>,
+    /// Stop observing once this signal exceeds 0.5.
+    stop_when: Option<(usize, usize)>,
+    stopped: bool,
     seen: bool,
 }
 
@@ -47,7 +58,20 @@ impl Metrics {
         let mut items = Vec::new();
         let mut names = std::collections::HashSet::new();
         for (i, spec) in scenario.spec.metrics.iter().enumerate() {
-            let MetricSpec { name, kind, signal, reference: rs, from_time, threshold, when, labels } = spec;
+            let MetricSpec {
+                name,
+                kind,
+                signal,
+                reference: rs,
+                from_time,
+                threshold,
+                when,
+                labels,
+                window,
+                at_metric,
+                stop_when,
+                scale,
+            } = spec;
             let key = format!("metrics[{i}]");
             let err = |k: &str, m: String| ScenarioError::at(file, format!("{key}.{k}"), m);
             if !names.insert(name.clone()) {
@@ -80,6 +104,7 @@ impl Metrics {
                     | MetricKind::LocalMaxima
                     | MetricKind::IntervalChanges
                     | MetricKind::IntervalMaxima
+                    | MetricKind::MaxWithin
             );
             let threshold = match (needs_threshold, threshold) {
                 (true, Some(t)) => *t,
@@ -100,10 +125,12 @@ impl Metrics {
                 (MetricKind::DescentAfter, _) => {
                     return Err(err("when", "descent-after needs a list of signals".into()));
                 }
-                (MetricKind::IntervalChanges | MetricKind::IntervalMaxima, Some(list)) if list.len() == 1 => {
+                (MetricKind::IntervalChanges | MetricKind::IntervalMaxima | MetricKind::MaxWithin, Some(list))
+                    if list.len() == 1 =>
+                {
                     vec![find("when", &list[0])?]
                 }
-                (MetricKind::IntervalChanges | MetricKind::IntervalMaxima, _) => {
+                (MetricKind::IntervalChanges | MetricKind::IntervalMaxima | MetricKind::MaxWithin, _) => {
                     return Err(err("when", "this kind needs exactly one signal, e.g. [\"hook.in_contact\"]".into()));
                 }
                 (_, Some(_)) => {
@@ -122,6 +149,32 @@ impl Metrics {
                 (_, Some(_)) => return Err(err("labels", "only label takes `labels`".into())),
                 (_, None) => Vec::new(),
             };
+            let windowed = matches!(kind, MetricKind::MaxWithin | MetricKind::MaxDropRate);
+            let window = match (windowed, window) {
+                (true, Some(w)) if w.is_finite() && *w > 0.0 => *w,
+                (true, _) => return Err(err("window", "this kind needs a window > 0 (s)".into())),
+                (false, Some(_)) => {
+                    return Err(err("window", "only max-within and max-drop-rate take a window".into()));
+                }
+                (false, None) => 0.0,
+            };
+            let scale = match (kind, scale) {
+                (MetricKind::MaxDropRate, Some(s)) if s.is_finite() => *s,
+                (MetricKind::MaxDropRate, None) => 1.0,
+                (_, Some(_)) => return Err(err("scale", "only max-drop-rate takes a scale".into())),
+                (_, None) => 1.0,
+            };
+            let at_metric = match (kind, at_metric) {
+                (MetricKind::Label, Some(m)) => Some(
+                    items
+                        .iter()
+                        .position(|x: &Metric| &x.name == m)
+                        .ok_or_else(|| err("at_metric", format!("\"{m}\" is not a metric listed before this one")))?,
+                ),
+                (_, Some(_)) => return Err(err("at_metric", "only label takes at_metric".into())),
+                (_, None) => None,
+            };
+            let stop_when = stop_when.as_ref().map(|s| find("stop_when", s)).transpose()?;
             items.push(Metric {
                 name: name.clone(),
                 kind: *kind,
@@ -138,6 +191,13 @@ impl Metrics {
                 armed: false,
                 interval_start: None,
                 labels,
+                at_metric,
+                window,
+                trigger: None,
+                scale,
+                history: std::collections::VecDeque::new(),
+                stop_when,
+                stopped: false,
                 seen: false,
             });
         }
@@ -149,8 +209,13 @@ impl Metrics {
         let needs_reference = self.items.iter().any(|m| m.reference.is_some());
         let reference = if needs_reference { self.reference.as_ref().map(|r| r.at(t)) } else { None };
         let out = |(u, o): (usize, usize)| sys.units[u].output_values[o];
-        for m in &mut self.items {
-            if t < m.from_time {
+        for k in 0..self.items.len() {
+            let (before, rest) = self.items.split_at_mut(k);
+            let m = &mut rest[0];
+            if let Some(s) = m.stop_when {
+                m.stopped |= out(s) > 0.5;
+            }
+            if t < m.from_time || m.stopped {
                 continue;
             }
             let x = out(m.signal);
@@ -215,9 +280,32 @@ impl Metrics {
                     m.seen = true;
                 }
                 MetricKind::Label => {
-                    m.value = x;
-                    m.time = t;
-                    m.seen = x.round() >= 1.0 && (x.round() as usize) <= m.labels.len();
+                    let now = m.at_metric.is_none_or(|r| before[r].seen && before[r].time == t);
+                    let valid = x.round() >= 1.0 && (x.round() as usize) <= m.labels.len();
+                    if now && valid {
+                        m.value = x;
+                        m.time = t;
+                        m.seen = true;
+                    }
+                }
+                MetricKind::MaxDropRate => {
+                    m.history.push_back((t, x));
+                    while m.history.len() > 2 && m.history[1].0 <= t - m.window {
+                        m.history.pop_front();
+                    }
+                    let (t0, x0) = m.history[0];
+                    if t - t0 >= m.window * (1.0 - 1e-9) {
+                        let rate = (x0 - x) / (t - t0) * m.scale;
+                        keep_max(rate, rate);
+                    }
+                }
+                MetricKind::MaxWithin => {
+                    if m.trigger.is_none() && out(m.when[0]) > m.threshold {
+                        m.trigger = Some(t);
+                    }
+                    if m.trigger.is_some_and(|t0| t <= t0 + m.window) {
+                        keep_max(x, x);
+                    }
                 }
                 MetricKind::DescentAfter => {
                     if m.start.is_none() && m.when.iter().any(|&s| out(s) > m.threshold) {

@@ -263,7 +263,9 @@ impl System {
             sys.wire(from_unit, &out, to_unit, inp, file, &key)?;
         }
         // `prefix*` fixes every input starting with `prefix` that nothing else
-        // feeds (e.g. `"hook.*" = 0.0` leaves a hardpoint free of load).
+        // feeds (e.g. `"hook.*" = 0.0` leaves a hardpoint free of load); one
+        // whose inputs are all fed (a variant that joins what its base left
+        // free) fixes nothing; one that matches no input is a typo.
         for (ui, (name, u)) in spec.units.iter().enumerate() {
             for (pattern, value) in u.inputs.iter().filter(|(k, _)| k.ends_with('*')) {
                 let key = format!("units.{name}.inputs.{pattern}");
@@ -278,11 +280,17 @@ impl System {
                     .filter(|v| !sys.units[ui].inputs.iter().any(|s| s.vr == v.value_reference))
                     .map(Signal::of)
                     .collect();
-                if free.is_empty() {
+                let any = sys.units[ui]
+                    .fmu
+                    .model
+                    .variables
+                    .iter()
+                    .any(|v| v.causality == Causality::Input && v.name.starts_with(prefix));
+                if !any {
                     return Err(ScenarioError::at(
                         file,
                         &key,
-                        format!("no unconnected input of `{name}` starts with \"{prefix}\""),
+                        format!("no input of `{name}` starts with \"{prefix}\""),
                     ));
                 }
                 for v in free {

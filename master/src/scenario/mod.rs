@@ -399,6 +399,21 @@ pub struct MetricSpec {
     /// For `label`: the names of the codes 1, 2, ... of the signal.
     #[serde(default)]
     pub labels: Option<Vec<String>>,
+    /// For `max-within`: the window after the trigger; for `max-drop-rate`:
+    /// the averaging window, s.
+    #[serde(default)]
+    pub window: Option<f64>,
+    /// For `max-drop-rate`: a factor on the rate (default 1).
+    #[serde(default)]
+    pub scale: Option<f64>,
+    /// For `label`: take the code when this earlier metric last took its
+    /// value (its time), not at the end: the region at the stress peak.
+    #[serde(default)]
+    pub at_metric: Option<String>,
+    /// Any kind: stop observing once this `unit.output` exceeds 0.5 (e.g.
+    /// rebounds only until the hook engages the cable).
+    #[serde(default)]
+    pub stop_when: Option<String>,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
@@ -433,6 +448,16 @@ pub enum MetricKind {
     /// one per flight however the tip vibrates during it.
     IntervalMaxima,
     /// The final value of a code signal (1, 2, ...) as its name in
-    /// `labels`; absent while the code is 0 (nothing to name yet).
+    /// `labels`; absent while the code is 0 (nothing to name yet). With
+    /// `at_metric`, the code at that metric's time.
     Label,
+    /// The largest value within `window` seconds after the first instant
+    /// the `when` signal exceeds `threshold` (the engagement force: the
+    /// peak of the hook-cable force in the impact after first contact).
+    MaxWithin,
+    /// The largest mean rate of decrease over `window` seconds,
+    /// (x(t - window) - x(t)) / window, times `scale`: a deceleration in g
+    /// from a velocity (scale = 1 / 9.80665) without the noise of a
+    /// step-to-step difference.
+    MaxDropRate,
 }

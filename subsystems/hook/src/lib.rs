@@ -14,6 +14,7 @@
 //! - [`stress`]: von Mises stress along the shank;
 //! - [`ports`]: the variables both levels share;
 //! - [`regions`]: hook regions and stress stations;
+//! - [`phase`]: the bounce phase (rebound n up or down, deck drag);
 //! - [`unit`]: the `hook-rigid` unit and its RK4 sub-stepping;
 //! - [`fe`]: the `hook-fe` unit, the hook as co-rotational beams.
 
@@ -22,6 +23,7 @@ pub mod dynamics;
 pub mod fe;
 pub mod kinematics;
 pub mod params;
+pub mod phase;
 pub mod ports;
 pub mod regions;
 pub mod stress;

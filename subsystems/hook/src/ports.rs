@@ -99,6 +99,7 @@ pub struct OutputPorts {
     pub strain_energy: RealRef,
     pub deck_travel: RealRef,
     pub effective_mass: RealRef,
+    pub phase: RealRef,
 }
 
 #[derive(Debug, Clone)]
@@ -315,6 +316,11 @@ fn declare_outputs(t: &mut VariableTable) -> OutputPorts {
             "deck_travel",
             "m",
             "hook point x relative to the deck's own motion, x_tip - deck_velocity.x t (rebound spans)",
+        ),
+        phase: t.output(
+            "phase",
+            "1",
+            "bounce phase: 0 before touchdown, 1 on the deck, 2n / 2n+1 up / down in rebound n (crate::phase)",
         ),
         effective_mass: t.output(
             &format!("head.{HEAD_EFFECTIVE_MASS}[1]"),

@@ -37,6 +37,7 @@ pub struct HookRigid {
     dissipated: f64,
     peak_stress: f64,
     peak_location: f64,
+    phase: crate::phase::PhaseTracker,
 }
 
 pub(crate) fn read_drive(
@@ -147,6 +148,8 @@ impl HookRigid {
         values.set_real(o.strain_energy, 0.0);
         values.set_real(o.deck_travel, e.tip.x - p.deck_velocity[0] * d.t);
         values.set_real(o.effective_mass, p.effective_tip_mass());
+        let code = self.phase.update(e.gap < 0.0, e.tip_velocity.z - p.deck_velocity[2]);
+        values.set_real(o.phase, code);
         // Nodes: the load on the fuselage, the head frame's kinematics.
         values.set_vec3(&ports.pivot.f, e.pivot_force.into());
         values.set_vec3(&ports.pivot.m, e.pivot_moment.into());
@@ -191,6 +194,7 @@ impl Unit for HookRigid {
             dissipated: 0.0,
             peak_stress: 0.0,
             peak_location: 0.0,
+            phase: Default::default(),
         };
         let d = read_drive(ports, start_time, |r| values.real(r), |_| 0.0);
         check_drive(&d, "at initialization")?;

@@ -36,7 +36,8 @@ enum Command {
         /// Output folder (default: out/<scenario name>).
         #[arg(long)]
         out: Option<PathBuf>,
-        /// Override a parameter: unit.parameter=value (repeatable).
+        /// Override a parameter: unit.parameter=value, or a master setting:
+        /// master.stop_time=0.5 (repeatable).
         #[arg(long = "set", value_name = "UNIT.PARAM=VALUE")]
         set: Vec<String>,
         /// Also write recording.csv.
@@ -155,9 +156,21 @@ fn main() -> ExitCode {
     }
 }
 
-/// Parses every `--set` argument.
+/// Parses the `--set unit.param=value` arguments (those not starting with
+/// `master.`, which [`master_edits`] takes).
 pub fn overrides(set: &[String]) -> Result<Vec<tailhook_master::system::Override>, String> {
-    set.iter().map(|s| tailhook_master::system::Override::parse(s)).collect()
+    set.iter().filter(|s| !s.starts_with("master.")).map(|s| tailhook_master::system::Override::parse(s)).collect()
+}
+
+/// `--set master.key=value` arguments as scenario edits (`master.stop_time=0.3`).
+pub fn master_edits(set: &[String]) -> Result<Vec<tailhook_master::scenario::Edit>, String> {
+    set.iter()
+        .filter(|s| s.starts_with("master."))
+        .map(|s| {
+            let o = tailhook_master::system::Override::parse(s)?;
+            Ok((vec!["master".to_string(), o.parameter], o.value))
+        })
+        .collect()
 }
 
 /// A plugin name or path, resolved against the current folder.

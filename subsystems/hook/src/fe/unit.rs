@@ -103,6 +103,8 @@ pub struct HookFe {
     peak_stress: f64,
     peak_location: f64,
     peak_region: f64,
+    phase: crate::phase::PhaseTracker,
+    phase_code: f64,
 }
 
 impl HookFe {
@@ -328,6 +330,7 @@ impl HookFe {
         }
         values.set_real(o.deck_travel, t.position.x - p.deck_velocity[0] * d.t);
         values.set_real(o.effective_mass, self.effective_mass);
+        values.set_real(o.phase, self.phase_code);
 
         // Nodes.
         let c = &ports.common;
@@ -472,6 +475,8 @@ impl Unit for HookFe {
             peak_stress: 0.0,
             peak_location: 0.0,
             peak_region: 0.0,
+            phase: Default::default(),
+            phase_code: 0.0,
         };
         // The outputs at t0 from a sub-step's load assembly on a scratch copy.
         let mut scratch = unit.clone();
@@ -530,6 +535,8 @@ impl Unit for HookFe {
         last.peak_element = peak.1;
         self.last = last;
         self.substeps = n;
+        let tip = &self.nodes[self.nodes.len() - 1];
+        self.phase_code = self.phase.update(last.gap < 0.0, tip.velocity.z - self.params.deck_velocity[2]);
         self.write_outputs(ports, io.values, &d0)
     }
 }

@@ -1,0 +1,79 @@
+//! The arrested landing end to end (scenarios/paper/engagement.toml): the
+//! aircraft on its gear, the hook and the pendant with the MK7-3 gear.
+//! The level case is arrested inside the MK7 envelope with a closing
+//! coupling ledger; the tire-cable cases of seed 4.2-4.3 come out as the
+//! paper saw them; the cable's two fidelity levels agree on the engagement.
+
+use tailhook_master::scenario::{key_path, load_with};
+use tailhook_tests::{ensure_plugins, workspace_root};
+
+fn run(edits: &[(&str, toml::Value)]) -> serde_json::Value {
+    ensure_plugins();
+    let file = workspace_root().join("scenarios/paper/engagement.toml");
+    let edits: Vec<_> = edits.iter().map(|(k, v)| (key_path(k).unwrap(), v.clone())).collect();
+    let scenario = load_with(&file, &edits).unwrap();
+    let d = tempfile::tempdir().unwrap();
+    let opts = tailhook_master::RunOptions { out_dir: d.path().to_path_buf(), ..Default::default() };
+    let outcome = tailhook_master::run(&scenario, &opts).unwrap();
+    assert!(outcome.failure.is_none(), "{:?}", outcome.failure);
+    outcome.summary
+}
+
+fn num(s: &serde_json::Value, k: &str) -> f64 {
+    s["metrics"][k].as_f64().unwrap_or_else(|| panic!("{k} missing: {}", s["metrics"]))
+}
+
+/// d = 4 m, wings level: the hook engages, the aircraft stops within the
+/// MK7's 104 m runout at a mean 1.8-2.5 g (the MK7 design point is about
+/// 2.2 g), the engine takes the bulk of the 29.7 MJ of kinetic energy plus
+/// the thrust's work (at least 70 %, measured 80 %: the rest is the
+/// accumulator gas, sheave friction, the gear's dampers and strain, the
+/// struts and the cable, per the arresting-gear ledger), and the energy the coupling itself
+/// creates is below 0.1 % of the kinetic energy (measured 16 kJ, 0.05 %).
+#[test]
+fn level_case_is_arrested_inside_the_mk7_envelope() {
+    let s = run(&[]);
+    println!("{}", serde_json::to_string_pretty(&s["metrics"]).unwrap());
+    let runout = num(&s, "runout_m");
+    let mean = num(&s, "mean_decel_g");
+    assert!(num(&s, "engagement_time_s") > 0.0);
+    assert!(runout > 50.0 && runout <= 104.0, "runout {runout} m");
+    assert!((1.8..=2.5).contains(&mean), "mean deceleration {mean} g");
+    let kinetic = 0.5 * 16500.0 * 60.0 * 60.0;
+    let input = kinetic + 137_293.1 * runout;
+    let engine = num(&s, "energy_absorbed_engine_j");
+    assert!(engine > 0.7 * input && engine < input, "engine {engine} J of {input} J");
+    let coupling = s["coupling_energy_error_j"].as_f64().unwrap().abs();
+    assert!(coupling < 1e-3 * kinetic, "coupling energy error {coupling} J");
+}
+
+/// Seed 4.2: at d = 10 m the main wheels roll over the pendant before the
+/// hook reaches it; seed 4.3: rolled 8 deg right wing down at d = 4 m, one
+/// wheel (the right main) touches it and nothing rolls over. 0.4 s each:
+/// the wheels cross the pendant within 0.2 s.
+#[test]
+fn tire_cable_cases_of_the_seed() {
+    let label =
+        |s: &serde_json::Value, w: &str| s["metrics"][format!("{w}_cable_interaction")].as_str().unwrap().to_string();
+    let short = ("master.stop_time", toml::Value::Float(0.4));
+    let d10 = run(&[short.clone(), ("units.uav.parameters.x0", toml::Value::Float(-10.0))]);
+    assert_eq!(label(&d10, "tire_mlg_left"), "rollover");
+    assert_eq!(label(&d10, "tire_mlg_right"), "rollover");
+    let rolled = run(&[short, ("units.uav.parameters.roll", toml::Value::Float(0.139626))]);
+    let labels: Vec<String> =
+        ["tire_nlg", "tire_mlg_left", "tire_mlg_right"].iter().map(|w| label(&rolled, w)).collect();
+    assert_eq!(labels, ["none", "none", "touch"], "{labels:?}");
+}
+
+/// The pendant's two levels (lumped string, and with bending stiffness)
+/// see the hook arrive at the same time, within one macro step (0.1 ms):
+/// engagement is the hook reaching the pendant, which bending barely moves.
+#[test]
+fn cable_levels_agree_on_the_engagement_time() {
+    let short = ("master.stop_time", toml::Value::Float(0.15));
+    let fe = num(&run(std::slice::from_ref(&short)), "engagement_time_s");
+    let string =
+        num(&run(&[short, ("units.cable.plugin", toml::Value::String("cable-string".into()))]), "engagement_time_s");
+    println!("engagement: cable-fe {fe} s, cable-string {string} s");
+    assert!((fe - string).abs() <= 1e-4 + 1e-12, "{fe} vs {string}");
+}
