@@ -77,3 +77,25 @@ fn cable_levels_agree_on_the_engagement_time() {
     println!("engagement: cable-fe {fe} s, cable-string {string} s");
     assert!((fe - string).abs() <= 1e-4 + 1e-12, "{fe} vs {string}");
 }
+
+/// Every fidelity combination shipped swaps by plugin name alone: the four
+/// hook x cable combinations of the engagement case load, wire and
+/// initialize (`tailhook check`), with the tires at either level.
+#[test]
+fn every_fidelity_combination_checks() {
+    ensure_plugins();
+    let file = workspace_root().join("scenarios/paper/engagement.toml");
+    for hook in ["hook-rigid", "hook-fe"] {
+        for cable in ["cable-string", "cable-fe"] {
+            for tire in ["tire-point", "tire-fe"] {
+                let edits: Vec<_> =
+                    [("units.hook.plugin", hook), ("units.cable.plugin", cable), ("units.tire_mlg_left.plugin", tire)]
+                        .iter()
+                        .map(|(k, v)| (key_path(k).unwrap(), toml::Value::String(v.to_string())))
+                        .collect();
+                let s = load_with(&file, &edits).unwrap();
+                tailhook_master::check(&s, &[]).unwrap_or_else(|e| panic!("{hook} + {cable} + {tire}: {e}"));
+            }
+        }
+    }
+}

@@ -151,9 +151,21 @@ fn declare_params(t: &mut VariableTable, level: Level) -> ParamPorts {
     ParamPorts {
         length: t.parameter("length", d.length, "m", "pivot to hook point along the shank (estimate)"),
         mass: rigid(t, "mass", d.mass, "kg", "hook mass (estimate)"),
-        cg_distance: rigid(t, "cg_distance", d.cg_distance, "m", "pivot to centre of mass along the shank"),
-        inertia_pitch: rigid(t, "inertia_pitch", d.inertia_pitch, "kg.m2", "moment of inertia about the pivot, pitch"),
-        inertia_yaw: rigid(t, "inertia_yaw", d.inertia_yaw, "kg.m2", "moment of inertia about the pivot, lateral yaw"),
+        cg_distance: rigid(t, "cg_distance", 0.0, "m", "pivot to centre of mass along the shank; 0: length / 2"),
+        inertia_pitch: rigid(
+            t,
+            "inertia_pitch",
+            0.0,
+            "kg.m2",
+            "moment of inertia about the pivot, pitch; 0: mass length^2 / 3 (slender rod)",
+        ),
+        inertia_yaw: rigid(
+            t,
+            "inertia_yaw",
+            0.0,
+            "kg.m2",
+            "moment of inertia about the pivot, lateral yaw; 0: mass length^2 / 3",
+        ),
         tip_radius: t.parameter("tip_radius", d.tip_radius, "m", "hook point sphere radius"),
         theta_min: t.parameter("theta_min", d.theta_min, "rad", "pitch up stop (0: shank straight aft)"),
         theta_max: t.parameter("theta_max", d.theta_max, "rad", "pitch down stop"),
@@ -331,17 +343,22 @@ fn declare_outputs(t: &mut VariableTable) -> OutputPorts {
 }
 
 /// The parameters as set; for `hook-fe` the rigid-only fields keep their
-/// defaults until the mesh replaces them.
+/// defaults until the mesh replaces them. A zero centre-of-mass distance or
+/// inertia (the declared default) is the slender rod's of the set length
+/// and mass (L / 2, m L^2 / 3), so a scenario that changes the length keeps
+/// a consistent body and the two levels take the same parameters.
 pub fn read_params(p: &ParamPorts, v: &Values) -> HookParams {
     let r = |x: RealRef| v.real(x);
     let d = HookParams::default();
     let o = |x: Option<RealRef>, default: f64| x.map_or(default, r);
+    let (length, mass) = (r(p.length), o(p.mass, d.mass));
+    let rod = |x: f64, derived: f64| if x == 0.0 { derived } else { x };
     HookParams {
-        length: r(p.length),
-        mass: o(p.mass, d.mass),
-        cg_distance: o(p.cg_distance, d.cg_distance),
-        inertia_pitch: o(p.inertia_pitch, d.inertia_pitch),
-        inertia_yaw: o(p.inertia_yaw, d.inertia_yaw),
+        length,
+        mass,
+        cg_distance: rod(o(p.cg_distance, 0.0), 0.5 * length),
+        inertia_pitch: rod(o(p.inertia_pitch, 0.0), mass * length * length / 3.0),
+        inertia_yaw: rod(o(p.inertia_yaw, 0.0), mass * length * length / 3.0),
         tip_radius: r(p.tip_radius),
         theta_min: r(p.theta_min),
         theta_max: r(p.theta_max),
