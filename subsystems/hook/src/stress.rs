@@ -19,8 +19,6 @@ use tailhook_mechanics::section::Section;
 
 /// Stations along the shank where the stress is evaluated.
 const STATIONS: usize = 32;
-/// Integration segments of the distributed load per shank length.
-const SEGMENTS: usize = 256;
 
 /// The steel tube section (density 7850 kg/m^3: unused by the rigid hook,
 /// whose mass is a parameter).
@@ -29,32 +27,33 @@ pub fn section(p: &HookParams) -> Section {
     Section::tube(p.youngs_modulus, p.poisson_ratio, 7850.0, p.section_outer_diameter, inner.max(0.0))
 }
 
+/// Section force and moment (D, N and N.m about the section's centre) at
+/// `s` metres from the pivot. The distributed load is linear along the
+/// shank, q(s') = A + B s' with A = (m / L)(g - a_P) and B = -(m / L)(alpha
+/// x e + omega x (omega x e)), so its resultant over [s, L] and its moment
+/// about s have closed forms:
+///
+/// F_q = A (L - s) + B (L^2 - s^2) / 2,
+/// M_q = e x (A (L - s)^2 / 2 + B ((L^3 - s^3) / 3 - s (L^2 - s^2) / 2)).
+fn section_load(p: &HookParams, e: &Evaluation, d: &Drive, s: f64) -> (Vector3<f64>, Vector3<f64>) {
+    let shank = e.frame.shank;
+    let len = p.length;
+    let per_length = p.mass / len;
+    let gvec = Vector3::new(0.0, 0.0, -p.gravity);
+    let a = (gvec - d.acc) * per_length;
+    let b = -(e.alpha.cross(&shank) + e.omega.cross(&e.omega.cross(&shank))) * per_length;
+    let tip_load = e.contact.force + d.f_head;
+    let (l2, s2) = (len * len, s * s);
+    let force = tip_load + a * (len - s) + b * (0.5 * (l2 - s2));
+    let lever = a * (0.5 * (len - s).powi(2)) + b * ((len * l2 - s * s2) / 3.0 - 0.5 * s * (l2 - s2));
+    let moment = shank.cross(&tip_load) * (len - s) + d.m_head + shank.cross(&lever);
+    (force, moment)
+}
+
 /// Von Mises stress (Pa) of the shank section at `s` metres from the pivot.
 pub fn von_mises_at(p: &HookParams, sec: &Section, e: &Evaluation, d: &Drive, s: f64) -> f64 {
     let shank = e.frame.shank;
-    let len = p.length;
-    let gvec = Vector3::new(0.0, 0.0, -p.gravity);
-    let tip_load = e.contact.force + d.f_head;
-    let ds = len / SEGMENTS as f64;
-    let q_at = |s: f64| {
-        let r = shank * s;
-        let a = d.acc + e.alpha.cross(&r) + e.omega.cross(&e.omega.cross(&r));
-        (gvec - a) * (p.mass / len)
-    };
-    let mut force = tip_load;
-    let mut moment = shank.cross(&tip_load) * (len - s) + d.m_head;
-    let first = (s / ds).floor() as usize;
-    for j in first..SEGMENTS {
-        let lo = (j as f64 * ds).max(s);
-        let hi = (j + 1) as f64 * ds;
-        if hi <= lo {
-            continue;
-        }
-        let mid = 0.5 * (lo + hi);
-        let f = q_at(mid) * (hi - lo);
-        force += f;
-        moment += shank.cross(&f) * (mid - s);
-    }
+    let (force, moment) = section_load(p, e, d, s);
     let axial = shank.dot(&force);
     let torsion = shank.dot(&moment);
     let bending = (moment - shank * torsion).norm();
@@ -74,4 +73,53 @@ pub fn peak_von_mises(p: &HookParams, sec: &Section, e: &Evaluation, d: &Drive) 
         }
     }
     best
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::dynamics::{Drive, contact_law, evaluate};
+    use nalgebra::UnitQuaternion;
+    use tailhook_mechanics::contact::TangentialState;
+
+    /// The closed-form section load equals a midpoint-rule integral of the
+    /// distributed load (4000 segments: error O(h^2) ~ 1e-7 relative) for a
+    /// hook swinging, yawed, on an accelerating, rotating base with a cable
+    /// load on the head: 1e-6 of the largest component.
+    #[test]
+    fn closed_form_section_load_matches_the_integral() {
+        let p = HookParams::default();
+        let law = contact_law(&p);
+        let d = Drive {
+            t: 0.0,
+            r: Vector3::new(0.0, 0.0, 3.0),
+            q: UnitQuaternion::from_euler_angles(0.1, 0.05, 0.2),
+            v: Vector3::new(60.0, 1.0, -4.0),
+            w: Vector3::new(0.3, -0.5, 0.2),
+            acc: Vector3::new(-20.0, 3.0, 5.0),
+            alpha: Vector3::new(1.0, 2.0, -0.5),
+            f_head: Vector3::new(-3e4, 2e3, 1e4),
+            m_head: Vector3::new(100.0, -50.0, 20.0),
+        };
+        let e = evaluate(&p, &law, &[1.0, 4.0, 0.1, -1.0], &d, &mut TangentialState::default(), 0.0);
+        let len = p.length;
+        let gvec = Vector3::new(0.0, 0.0, -p.gravity);
+        for s in [0.0, 0.4, 1.1, 1.55] {
+            let n = 4000;
+            let h = (len - s) / n as f64;
+            let mut force = e.contact.force + d.f_head;
+            let mut moment = e.frame.shank.cross(&force) * (len - s) + d.m_head;
+            for k in 0..n {
+                let sk = s + (k as f64 + 0.5) * h;
+                let r = e.frame.shank * sk;
+                let acc = d.acc + e.alpha.cross(&r) + e.omega.cross(&e.omega.cross(&r));
+                let f = (gvec - acc) * (p.mass / len * h);
+                force += f;
+                moment += e.frame.shank.cross(&f) * (sk - s);
+            }
+            let (fc, mc) = section_load(&p, &e, &d, s);
+            let scale = force.amax().max(moment.amax());
+            assert!((fc - force).amax() < 1e-6 * scale && (mc - moment).amax() < 1e-6 * scale, "s {s}");
+        }
+    }
 }
