@@ -46,8 +46,10 @@ pub struct HeadGeometry {
 
 impl Default for HeadGeometry {
     /// An X-47B-class hook point [E, engineering estimate]: the head, a
-    /// 25 mm radius lip from the hook point curling 60 mm towards the pivot
-    /// and 60 mm forward (head frame -z, the side that meets the pendant);
+    /// 25 mm radius lip from the hook point reaching 100 mm forward (head
+    /// frame -z, the side that meets the pendant), nearly square to the
+    /// shank (20 mm towards the pivot: a lip leaning 60 mm back let the
+    /// engaged pendant go in the engagement scenario);
     /// the groove (throat) behind it along the shank line, 20 mm radius,
     /// where a 17.5 mm radius pendant sits, held by the lip; then the 40 mm
     /// radius head-shank junction and the 45 mm radius shank tube.

@@ -151,3 +151,19 @@ fn export_writes_a_standard_fmu_layout() {
     let o = tailhook(&["describe", fmu.to_str().unwrap()]);
     assert!(o.status.success() && text(&o.stdout).contains("drive.r[1]"));
 }
+
+/// Regression: run from the workspace with a relative path, a variant
+/// (hook_rebound_fe_sink_4.0.toml, base hook_rebound_sink_4.0.toml in the
+/// same folder) read its base's `motion_file` as
+/// scenarios/validation/scenarios/validation/pivot_sink_4.0.csv: the base's
+/// folder was prefixed twice. Anchored paths are absolute now.
+#[test]
+fn a_relative_variant_reads_its_base_files_once() {
+    tailhook_tests::ensure_plugins();
+    let o = std::process::Command::new(tailhook_tests::tailhook_binary())
+        .current_dir(tailhook_tests::workspace_root())
+        .args(["check", "scenarios/validation/hook_rebound_fe_sink_4.0.toml"])
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}{}", String::from_utf8_lossy(&o.stdout), String::from_utf8_lossy(&o.stderr));
+}

@@ -189,6 +189,9 @@ fn with_bases(mut table: toml::Table, file: &Path, dir: &Path, depth: usize) -> 
 /// another folder inherits them as the base meant them.
 fn anchor_paths(table: &mut toml::Table, dir: &Path) {
     let Some(toml::Value::Table(units)) = table.get_mut("units") else { return };
+    // Absolute, so the variant's own folder is not prefixed again when the
+    // system reads the path against it.
+    let dir = std::path::absolute(dir).unwrap_or_else(|_| dir.to_path_buf());
     let anchor = |s: &mut String| {
         if !s.is_empty() && Path::new(s.as_str()).is_relative() {
             *s = dir.join(s.as_str()).to_string_lossy().into_owned();

@@ -1,9 +1,11 @@
 //! Where along the hook a stress peak is: the named regions of the head
 //! geometry and the fixed stations both levels report the stress at.
 //!
-//! A region is the stretch of the hook that one capsule of the head chain
-//! covers along the head frame's x axis (distance from the hook point
-//! towards the pivot); past the last capsule the hook is shank. The codes
+//! For hook-rigid a region is the stretch of the hook up to the far end of
+//! its capsule of the head chain along the head frame's x axis (distance
+//! from the hook point towards the pivot), after the previous capsules'
+//! stretches; past the last capsule the hook is shank. hook-fe's regions
+//! are its mesh's (`head_length`, ... in [`crate::fe::params`]). The codes
 //! written to the `*_region` outputs are 1-based indices into
 //! [`HEAD_REGIONS`] (0: no stress yet).
 
@@ -23,11 +25,12 @@ pub fn station_fraction(k: usize) -> f64 {
 /// from the hook point along the hook.
 pub fn region_at(head: &HeadGeometry, from_tip: f64) -> usize {
     let shank = HEAD_REGIONS.len() - 1;
+    let mut end = f64::NEG_INFINITY;
     head.capsules
         .iter()
         .position(|c| {
-            let (lo, hi) = (c.a[0].min(c.b[0]), c.a[0].max(c.b[0]));
-            from_tip >= lo && from_tip <= hi
+            end = end.max(c.a[0].max(c.b[0]));
+            from_tip <= end
         })
         .unwrap_or(shank)
 }
@@ -44,7 +47,8 @@ mod tests {
     #[test]
     fn default_head_regions_in_order_from_the_hook_point() {
         let g = HeadGeometry::default();
-        let names: Vec<&str> = [0.01, 0.1, 0.2, 0.5, 1.4].iter().map(|d| HEAD_REGIONS[region_at(&g, *d)]).collect();
-        assert_eq!(names, ["head", "groove", "head-shank junction", "shank", "shank"]);
+        let names: Vec<&str> =
+            [0.01, 0.025, 0.1, 0.2, 0.5, 1.4].iter().map(|d| HEAD_REGIONS[region_at(&g, *d)]).collect();
+        assert_eq!(names, ["head", "groove", "groove", "head-shank junction", "shank", "shank"]);
     }
 }

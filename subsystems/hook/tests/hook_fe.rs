@@ -225,3 +225,14 @@ fn fe_bad_parameters_are_refused_by_name() {
     let table = Fe::new();
     assert!(!table.has("inertia_yaw") && !table.has("max_substep"));
 }
+
+/// Regression: with the mesh's regions taken from the head capsules, a
+/// hook-point lip reaching only 20 mm towards the pivot made a 20 mm head
+/// element and cut the stable step to 1 us (a tenth). The mesh has its own
+/// region lengths now; the default step stays above 5 us (measured 11.3 us).
+#[test]
+fn default_head_geometry_keeps_the_stable_step() {
+    let rig = fe_rig(10.0, &[]);
+    let step = rig.get("stable_step");
+    assert!(step > 5e-6, "stable step {step} s");
+}

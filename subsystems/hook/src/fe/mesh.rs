@@ -86,14 +86,15 @@ pub fn build(
     omega: &Vector3<f64>,
 ) -> Result<(HookMesh, Vec<NodeState>), UnitError> {
     let len = p.length;
-    // Region boundaries from the hook point: the ends of capsules 1-3.
-    let ends: Vec<f64> = p.head.capsules[..HEAD_REGIONS.len() - 1].iter().map(|c| c.a[0].max(c.b[0])).collect();
+    // Region boundaries from the hook point: head, groove, junction.
+    let ends =
+        [fe.head_length, fe.head_length + fe.groove_length, fe.head_length + fe.groove_length + fe.junction_length];
     let junction_end = ends[ends.len() - 1];
     if junction_end >= len || junction_end.is_nan() {
         return Err(UnitError::parameter(
             "length",
             len,
-            &format!("more than the head's extent from the hook point, {junction_end} m (head_capsule[3])"),
+            &format!("more than head_length + groove_length + junction_length = {junction_end} m"),
         ));
     }
     let shank_end = len - junction_end;
@@ -112,13 +113,6 @@ pub fn build(
     let mut start = shank_end;
     for r in (0..ends.len()).rev() {
         let stop = if r == 0 { len } else { len - ends[r - 1] };
-        if stop <= start || stop.is_nan() {
-            return Err(UnitError::new(format!(
-                "head_capsule[{}] ({}): its extent along the head x axis must exceed the previous capsule's",
-                r + 1,
-                HEAD_REGIONS[r]
-            )));
-        }
         split(&mut stations, start, stop, fe.head_elements as usize);
         regions.extend(std::iter::repeat_n(r, fe.head_elements as usize));
         start = stop;

@@ -2,10 +2,12 @@
 //! the head's sections.
 //!
 //! The hook's centreline is straight from the pivot to the hook point, as
-//! for `hook-rigid`. The stretches of the head geometry's first three
-//! capsules (head, groove, head-shank junction, measured from the hook point)
-//! get their own solid sections; the rest is the shank tube of the shared
-//! parameters `section_outer_diameter` and `section_wall_thickness`.
+//! for `hook-rigid`. The head, the groove and the head-shank junction
+//! (lengths measured from the hook point) get their own solid sections; the
+//! rest is the shank tube of the shared parameters `section_outer_diameter`
+//! and `section_wall_thickness`. The mesh's regions are its own: the head
+//! geometry's capsules are contact geometry (a lip may stand off the
+//! centreline), and a region as short as a lip would cut the stable step.
 //! Dimensions are engineering estimates [E] for an X-47B-class hook point
 //! (a forged steel head about 60-85 mm across); the groove is the throat
 //! cut that the pendant sits in, hence the smallest section.
@@ -33,6 +35,11 @@ pub struct FeParams {
     pub groove_height: f64,
     /// Solid round head-shank junction diameter, m. Default 0.085 [E].
     pub junction_diameter: f64,
+    /// Lengths along the hook from the hook point of the head, the groove
+    /// and the junction, m. Defaults 0.08, 0.08, 0.10 [E].
+    pub head_length: f64,
+    pub groove_length: f64,
+    pub junction_length: f64,
     /// Structural damping alpha, 1/s: a viscous force -alpha m_i (v_i -
     /// v_rigid,i) on each node's velocity relative to the rigid motion of the
     /// joint part (so swinging and flying are not damped), reacted on the
@@ -54,6 +61,9 @@ impl Default for FeParams {
             groove_width: 0.06,
             groove_height: 0.05,
             junction_diameter: 0.085,
+            head_length: 0.08,
+            groove_length: 0.08,
+            junction_length: 0.10,
             structural_damping: 60.0,
         }
     }
@@ -80,6 +90,9 @@ impl FeParams {
         positive("groove_width", self.groove_width, "m")?;
         positive("groove_height", self.groove_height, "m")?;
         positive("junction_diameter", self.junction_diameter, "m")?;
+        positive("head_length", self.head_length, "m")?;
+        positive("groove_length", self.groove_length, "m")?;
+        positive("junction_length", self.junction_length, "m")?;
         if !(self.structural_damping.is_finite() && self.structural_damping >= 0.0) {
             return Err(UnitError::parameter(
                 "structural_damping",
@@ -102,6 +115,9 @@ pub struct FePorts {
     groove_width: RealRef,
     groove_height: RealRef,
     junction_diameter: RealRef,
+    head_length: RealRef,
+    groove_length: RealRef,
+    junction_length: RealRef,
     structural_damping: RealRef,
 }
 
@@ -126,6 +142,14 @@ impl FePorts {
                 "m",
                 "solid round head-shank junction diameter",
             ),
+            head_length: t.parameter("head_length", d.head_length, "m", "mesh: head length from the hook point"),
+            groove_length: t.parameter("groove_length", d.groove_length, "m", "mesh: groove length after the head"),
+            junction_length: t.parameter(
+                "junction_length",
+                d.junction_length,
+                "m",
+                "mesh: head-shank junction length after the groove",
+            ),
             structural_damping: t.parameter(
                 "structural_damping",
                 d.structural_damping,
@@ -145,6 +169,9 @@ impl FePorts {
             groove_width: v.real(self.groove_width),
             groove_height: v.real(self.groove_height),
             junction_diameter: v.real(self.junction_diameter),
+            head_length: v.real(self.head_length),
+            groove_length: v.real(self.groove_length),
+            junction_length: v.real(self.junction_length),
             structural_damping: v.real(self.structural_damping),
         }
     }
