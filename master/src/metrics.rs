@@ -105,6 +105,7 @@ impl Metrics {
                     | MetricKind::IntervalChanges
                     | MetricKind::IntervalMaxima
                     | MetricKind::MaxWithin
+                    | MetricKind::MeanDropRate
             );
             let threshold = match (needs_threshold, threshold) {
                 (true, Some(t)) => *t,
@@ -125,12 +126,20 @@ impl Metrics {
                 (MetricKind::DescentAfter, _) => {
                     return Err(err("when", "descent-after needs a list of signals".into()));
                 }
-                (MetricKind::IntervalChanges | MetricKind::IntervalMaxima | MetricKind::MaxWithin, Some(list))
-                    if list.len() == 1 =>
-                {
-                    vec![find("when", &list[0])?]
-                }
-                (MetricKind::IntervalChanges | MetricKind::IntervalMaxima | MetricKind::MaxWithin, _) => {
+                (
+                    MetricKind::IntervalChanges
+                    | MetricKind::IntervalMaxima
+                    | MetricKind::MaxWithin
+                    | MetricKind::MeanDropRate,
+                    Some(list),
+                ) if list.len() == 1 => vec![find("when", &list[0])?],
+                (
+                    MetricKind::IntervalChanges
+                    | MetricKind::IntervalMaxima
+                    | MetricKind::MaxWithin
+                    | MetricKind::MeanDropRate,
+                    _,
+                ) => {
                     return Err(err("when", "this kind needs exactly one signal, e.g. [\"hook.in_contact\"]".into()));
                 }
                 (_, Some(_)) => {
@@ -158,11 +167,15 @@ impl Metrics {
                 }
                 (false, None) => 0.0,
             };
-            let scale = match (kind, scale) {
-                (MetricKind::MaxDropRate, Some(s)) if s.is_finite() => *s,
-                (MetricKind::MaxDropRate, None) => 1.0,
-                (_, Some(_)) => return Err(err("scale", "only max-drop-rate takes a scale".into())),
-                (_, None) => 1.0,
+            let rate = matches!(kind, MetricKind::MaxDropRate | MetricKind::MeanDropRate);
+            let scale = match (rate, scale) {
+                (true, Some(s)) if s.is_finite() => *s,
+                (true, Some(_)) => return Err(err("scale", "expected a finite factor".into())),
+                (true, None) => 1.0,
+                (false, Some(_)) => {
+                    return Err(err("scale", "only max-drop-rate and mean-drop-rate take a scale".into()));
+                }
+                (false, None) => 1.0,
             };
             let at_metric = match (kind, at_metric) {
                 (MetricKind::Label, Some(m)) => Some(
@@ -297,6 +310,21 @@ impl Metrics {
                     if t - t0 >= m.window * (1.0 - 1e-9) {
                         let rate = (x0 - x) / (t - t0) * m.scale;
                         keep_max(rate, rate);
+                    }
+                }
+                MetricKind::MeanDropRate => {
+                    if m.trigger.is_none() && out(m.when[0]) > m.threshold {
+                        m.trigger = Some(t);
+                        m.start = Some(x);
+                    }
+                    if let (Some(t0), Some(x0), false) = (m.trigger, m.start, m.armed) {
+                        if t > t0 {
+                            m.value = (x0 - x) / (t - t0) * m.scale;
+                            m.time = t;
+                            m.seen = true;
+                        }
+                        // `armed` marks the end: the signal reached 0.
+                        m.armed = x <= 0.0;
                     }
                 }
                 MetricKind::MaxWithin => {

@@ -403,7 +403,7 @@ pub struct MetricSpec {
     /// the averaging window, s.
     #[serde(default)]
     pub window: Option<f64>,
-    /// For `max-drop-rate`: a factor on the rate (default 1).
+    /// For `max-drop-rate` and `mean-drop-rate`: a factor on the rate (default 1).
     #[serde(default)]
     pub scale: Option<f64>,
     /// For `label`: take the code when this earlier metric last took its
@@ -460,4 +460,9 @@ pub enum MetricKind {
     /// from a velocity (scale = 1 / 9.80665) without the noise of a
     /// step-to-step difference.
     MaxDropRate,
+    /// The mean rate of decrease from the first instant the `when` signal
+    /// exceeds `threshold` until the signal first reaches 0 (or the run
+    /// ends), times `scale`: the aircraft's mean deceleration over the
+    /// arrest from its speed (scale = 1 / 9.80665 for g).
+    MeanDropRate,
 }
