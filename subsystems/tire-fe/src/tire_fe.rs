@@ -22,23 +22,13 @@
 use crate::model::Model;
 use crate::parameters::ParameterPorts;
 use crate::profile::{PROFILE_POINTS, profile};
-use nalgebra::{Quaternion, UnitQuaternion, Vector3};
+use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
-use tailhook_interfaces::nodes::{NodeLoad, NodeMotion};
+use tailhook_interfaces::nodes::NodeLoad;
 use tailhook_interfaces::{RealRef, StepIo, Unit, UnitError, UnitInfo, Values, VariableTable};
 use tailhook_tire::geometry::{Contact, Kinematics};
+use tailhook_tire::nodes::{CablePorts, WheelShape, axle_kinematics};
 use tailhook_tire::slip::{slip_angle, slip_ratio};
-
-/// Node `cable` as in `tire-point`: wheel centre and axle frame out, the
-/// cable's load on the wheel in, and the contact geometry.
-#[derive(Debug, Clone)]
-pub struct CablePorts {
-    node: NodeMotion,
-    outer_radius: RealRef,
-    loaded_radius: RealRef,
-    width: RealRef,
-    spin_rate: RealRef,
-}
 
 /// Value references of the unit.
 #[derive(Debug, Clone)]
@@ -78,31 +68,6 @@ pub struct TireFePorts {
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct TireFe {
     pub model: Model,
-}
-
-fn kinematics(a: &NodeLoad, input: impl Fn(RealRef) -> f64) -> Result<Kinematics, UnitError> {
-    let vec = |r: &[RealRef; 3]| Vector3::new(input(r[0]), input(r[1]), input(r[2]));
-    let (r, v, w) = (vec(&a.r), vec(&a.v), vec(&a.w));
-    let q = Quaternion::new(input(a.q[0]), input(a.q[1]), input(a.q[2]), input(a.q[3]));
-    if r.iter().chain(v.iter()).chain(w.iter()).chain(q.coords.iter()).any(|x| !x.is_finite()) {
-        return Err(UnitError::new(format!(
-            "axle kinematics are not finite: r {r:?}, q {:?}, v {v:?}, w {w:?}",
-            q.coords
-        )));
-    }
-    if q.norm() < 1e-6 {
-        return Err(UnitError::new(format!("axle.q = {:?} is no rotation (norm ~ 0)", q.coords)));
-    }
-    Ok(Kinematics { r, q: UnitQuaternion::from_quaternion(q), v, w })
-}
-
-fn cable_load(c: &CablePorts, input: impl Fn(RealRef) -> f64) -> Result<(Vector3<f64>, Vector3<f64>), UnitError> {
-    let vec = |r: &[RealRef; 3]| Vector3::new(input(r[0]), input(r[1]), input(r[2]));
-    let (f, m) = (vec(&c.node.f), vec(&c.node.m));
-    if f.iter().chain(m.iter()).any(|x| !x.is_finite()) {
-        return Err(UnitError::new(format!("cable load on the wheel is not finite: f {f:?}, m {m:?}")));
-    }
-    Ok((f, m))
 }
 
 impl TireFe {
@@ -146,17 +111,13 @@ impl TireFe {
         let loaded = m.mesh.tread.iter().map(|&(a, _)| (m.x[a] - k.r).dot(&c.down)).fold(0.0, f64::max);
         let loaded = if e.contact_nodes > 0 { m.inflated_radius - c.deflection } else { loaded };
         values.set_real(ports.loaded_radius, loaded);
-        let n = &ports.cable;
-        values.set_vec3(&n.node.r, k.r.into());
-        for (i, x) in [k.q.w, k.q.i, k.q.j, k.q.k].into_iter().enumerate() {
-            values.set_real(n.node.q[i], x);
-        }
-        values.set_vec3(&n.node.v, k.v.into());
-        values.set_vec3(&n.node.w, k.w.into());
-        values.set_real(n.outer_radius, m.inflated_radius);
-        values.set_real(n.loaded_radius, loaded);
-        values.set_real(n.width, p.mesh.width);
-        values.set_real(n.spin_rate, m.spin);
+        let shape = WheelShape {
+            outer_radius: m.inflated_radius,
+            loaded_radius: loaded,
+            width: p.mesh.width,
+            spin_rate: m.spin,
+        };
+        ports.cable.write(values, k, &shape);
         values.set_real(ports.gas_pressure, e.pressure);
         values.set_real(ports.cavity_volume, e.volume);
         values.set_real(ports.contact_area, e.contact_area);
@@ -192,24 +153,7 @@ impl Unit for TireFe {
         let params = ParameterPorts::declare(t);
         let axle = t.node_load("axle", "wheel centre and axle frame (spin axis = frame y)");
         let axes = ["x", "y", "z"];
-        let node = t.node_motion("cable", "wheel centre and axle frame for the cable unit's tire-cable contact");
-        let cable = CablePorts {
-            node,
-            outer_radius: t.output(
-                "cable.outer_radius[1]",
-                "m",
-                "inflated unloaded outer radius, for tire-cable contact",
-            ),
-            loaded_radius: t.output(
-                "cable.loaded_radius[1]",
-                "m",
-                "centre to deck along the lowest point, for tire-cable contact",
-            ),
-            width: t.output("cable.width[1]", "m", "section width, for tire-cable contact"),
-            spin_rate: t.output("cable.spin_rate[1]", "rad/s", "absolute wheel spin about the axle frame's y axis"),
-        };
-        t.kinematics_feedthrough(&axle, &node);
-        t.feedthrough(cable.loaded_radius, &axle.kinematics());
+        let cable = CablePorts::declare(t, &axle);
         let profile_x = std::array::from_fn(|k| {
             t.output(&format!("profile_x[{}]", k + 1), "m", "loaded tread profile in the wheel plane, axle frame x")
         });
@@ -303,9 +247,9 @@ impl Unit for TireFe {
 
     fn initialize(ports: &TireFePorts, values: &mut Values, _t0: f64) -> Result<Self, UnitError> {
         let p = ports.params.read(values)?;
-        let k = kinematics(&ports.axle, |r| values.real(r))?;
+        let k = axle_kinematics(&ports.axle, |r| values.real(r))?;
         let unit = Self { model: Model::new(p, &k)? };
-        let cable = cable_load(&ports.cable, |r| values.real(r))?;
+        let cable = ports.cable.load(|r| values.real(r))?;
         unit.write(ports, values, &k, cable);
         Ok(unit)
     }
@@ -316,8 +260,8 @@ impl Unit for TireFe {
         let mut end = None;
         for i in 1..=n as u64 {
             let tau = if i == n as u64 { io.h } else { i as f64 * h };
-            let k = kinematics(&ports.axle, |r| io.input_at(r, tau))?;
-            let (_, m_cable) = cable_load(&ports.cable, |r| io.input_at(r, tau))?;
+            let k = axle_kinematics(&ports.axle, |r| io.input_at(r, tau))?;
+            let (_, m_cable) = ports.cable.load(|r| io.input_at(r, tau))?;
             let axis = k.q * Vector3::y();
             self.model
                 .advance(h, &k, m_cable.dot(&axis))
@@ -325,7 +269,7 @@ impl Unit for TireFe {
             end = Some(k);
         }
         let k = end.expect("at least one sub-step");
-        let cable = cable_load(&ports.cable, |r| io.input_at(r, io.h))?;
+        let cable = ports.cable.load(|r| io.input_at(r, io.h))?;
         self.write(ports, io.values, &k, cable);
         Ok(())
     }

@@ -20,10 +20,12 @@
 //! - [`vertical`]: normal load against deflection (pressure-footprint or linear);
 //! - [`slip`]: slip ratio, slip angle and the simplified magic-formula forces;
 //! - [`geometry`]: where the wheel touches the deck and how fast that point moves;
+//! - [`nodes`]: nodes `axle` and `cable`, shared by every tire level;
 //! - [`parameters`]: the unit's parameters, their defaults and their checks;
 //! - [`tire_point`]: the unit itself (sub-stepped, semi-implicit spin).
 
 pub mod geometry;
+pub mod nodes;
 pub mod parameters;
 pub mod slip;
 pub mod tire_point;

@@ -38,11 +38,12 @@
 //! energy exact up to the linearization.
 
 use crate::geometry::{Contact, Kinematics};
+use crate::nodes::{CablePorts, WheelShape, axle_kinematics};
 use crate::parameters::{ParameterPorts, TireParameters};
 use crate::slip::{slip_angle, slip_ratio};
-use nalgebra::{Quaternion, UnitQuaternion, Vector3};
+use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
-use tailhook_interfaces::nodes::{NodeLoad, NodeMotion};
+use tailhook_interfaces::nodes::NodeLoad;
 use tailhook_interfaces::{RealRef, StepIo, Unit, UnitError, UnitInfo, Values, VariableTable};
 
 /// Value references of the unit.
@@ -66,54 +67,6 @@ pub struct TirePorts {
     axis: [RealRef; 3],
     loaded_radius: RealRef,
     cable: CablePorts,
-}
-
-/// Node `cable`: the wheel as the cable unit's tire-cable contact sees it.
-/// The tire owns the motion (wheel centre, axle frame, their velocities;
-/// the frame does not spin with the wheel) and takes the cable's load on the
-/// wheel (force at the centre, moment about it). Extra components publish
-/// the contact geometry: `cable.outer_radius[1]` (unloaded R0),
-/// `cable.loaded_radius[1]` (centre to deck along the lowest point),
-/// `cable.width[1]` (section width) and `cable.spin_rate[1]` (absolute spin
-/// about the axle frame's y axis, so the cable can find the tread's velocity).
-#[derive(Debug, Clone)]
-pub struct CablePorts {
-    node: NodeMotion,
-    outer_radius: RealRef,
-    loaded_radius: RealRef,
-    width: RealRef,
-    spin_rate: RealRef,
-}
-
-impl CablePorts {
-    fn declare(t: &mut VariableTable, axle: &NodeLoad) -> Self {
-        let node = t.node_motion("cable", "wheel centre and axle frame for the cable unit's tire-cable contact");
-        let ports = Self {
-            node,
-            outer_radius: t.output("cable.outer_radius[1]", "m", "unloaded outer radius R0, for tire-cable contact"),
-            loaded_radius: t.output(
-                "cable.loaded_radius[1]",
-                "m",
-                "centre to deck along the lowest point, for tire-cable contact",
-            ),
-            width: t.output("cable.width[1]", "m", "section width, for tire-cable contact"),
-            spin_rate: t.output("cable.spin_rate[1]", "rad/s", "absolute wheel spin about the axle frame's y axis"),
-        };
-        t.kinematics_feedthrough(axle, &node);
-        t.feedthrough(ports.loaded_radius, &axle.kinematics());
-        ports
-    }
-
-    /// The cable's force on the wheel (at the centre) and moment about the
-    /// centre, D, at `tau` into the step.
-    fn load(&self, input: impl Fn(RealRef) -> f64) -> Result<(Vector3<f64>, Vector3<f64>), UnitError> {
-        let vec = |r: &[RealRef; 3]| Vector3::new(input(r[0]), input(r[1]), input(r[2]));
-        let (f, m) = (vec(&self.node.f), vec(&self.node.m));
-        if f.iter().chain(m.iter()).any(|x| !x.is_finite()) {
-            return Err(UnitError::new(format!("cable load on the wheel is not finite: f {f:?}, m {m:?}")));
-        }
-        Ok((f, m))
-    }
 }
 
 /// The unit: its parameters and its state.
@@ -251,36 +204,14 @@ impl TirePoint {
         values.set_vec3(&ports.centre, k.r.into());
         values.set_vec3(&ports.axis, c.axis.into());
         values.set_real(ports.loaded_radius, self.p.radius - c.deflection);
-        let n = &ports.cable;
-        values.set_vec3(&n.node.r, k.r.into());
-        for (i, x) in [k.q.w, k.q.i, k.q.j, k.q.k].into_iter().enumerate() {
-            values.set_real(n.node.q[i], x);
-        }
-        values.set_vec3(&n.node.v, k.v.into());
-        values.set_vec3(&n.node.w, k.w.into());
-        values.set_real(n.outer_radius, self.p.radius);
-        values.set_real(n.loaded_radius, self.p.radius - c.deflection);
-        values.set_real(n.width, self.p.width);
-        values.set_real(n.spin_rate, self.spin);
+        let shape = WheelShape {
+            outer_radius: self.p.radius,
+            loaded_radius: self.p.radius - c.deflection,
+            width: self.p.width,
+            spin_rate: self.spin,
+        };
+        ports.cable.write(values, k, &shape);
     }
-}
-
-/// The axle kinematics read through `input` (set values or interpolated ones).
-fn kinematics(a: &NodeLoad, input: impl Fn(RealRef) -> f64) -> Result<Kinematics, UnitError> {
-    let vec = |r: &[RealRef; 3]| Vector3::new(input(r[0]), input(r[1]), input(r[2]));
-    let (r, v, w) = (vec(&a.r), vec(&a.v), vec(&a.w));
-    let q = Quaternion::new(input(a.q[0]), input(a.q[1]), input(a.q[2]), input(a.q[3]));
-    if r.iter().chain(v.iter()).chain(w.iter()).chain(q.coords.iter()).any(|x| !x.is_finite()) {
-        return Err(UnitError::new(format!(
-            "axle kinematics are not finite: r {r:?}, q {:?}, v {v:?}, w {w:?}",
-            q.coords
-        )));
-    }
-    if q.norm() < 1e-6 {
-        return Err(UnitError::new(format!("axle.q = {:?} is no rotation (norm ~ 0)", q.coords)));
-    }
-    // Interpolated components need not have unit norm: normalize.
-    Ok(Kinematics { r, q: UnitQuaternion::from_quaternion(q), v, w })
 }
 
 impl Unit for TirePoint {
@@ -363,7 +294,7 @@ impl Unit for TirePoint {
 
     fn initialize(ports: &TirePorts, values: &mut Values, _t0: f64) -> Result<Self, UnitError> {
         let p = ports.params.read(values)?;
-        let k = kinematics(&ports.axle, |r| values.real(r))?;
+        let k = axle_kinematics(&ports.axle, |r| values.real(r))?;
         let axle_spin_rate = Contact::new(&k, p.radius, p.deck_height).axle_spin_rate;
         let unit = Self { spin: p.initial_spin + axle_spin_rate, dissipated: 0.0, p };
         let cable = ports.cable.load(|r| values.real(r))?;
@@ -377,7 +308,7 @@ impl Unit for TirePoint {
         let mut end = None;
         for i in 1..=n as u64 {
             let tau = if i == n as u64 { io.h } else { i as f64 * h };
-            let k = kinematics(&ports.axle, |r| io.input_at(r, tau))?;
+            let k = axle_kinematics(&ports.axle, |r| io.input_at(r, tau))?;
             let (_, m_cable) = ports.cable.load(|r| io.input_at(r, tau))?;
             let axis = k.q * Vector3::y();
             self.substep(&k, h, m_cable.dot(&axis));
