@@ -3,6 +3,9 @@
 //! sink speed, the pivot load balance at rest, the cable load's placement,
 //! and parameter refusal.
 
+mod common;
+
+use common::rebound_peak;
 use tailhook_hook::{HookFe, HookRigid};
 use tailhook_interfaces::harness::UnitHarness;
 
@@ -101,44 +104,11 @@ fn fe_energy_is_conserved_without_dissipation() {
     assert!(worst < 0.02 * released, "energy drift {worst} J of {released} J released");
 }
 
-/// Peak hook-point height after the rebound (the rigid hook's rig: pivot at
-/// 60 m/s sinking at `sink` m/s from 1.7 m to 1.45 m, then held).
-fn fe_rebound_peak(sink: f64) -> f64 {
-    let mut rig = Fe::new();
-    rig.set("initial_theta", 75f64.to_radians());
-    rig.set_vec("pivot.r", &[0.0, 0.0, 1.7]);
-    rig.set_vec("pivot.v", &[60.0, 0.0, -sink]);
-    rig.initialize().unwrap();
-    let h = 1e-4;
-    let z_hold = 1.45;
-    let (mut x, mut z) = (0.0, 1.7);
-    let (mut hit, mut left_deck) = (false, false);
-    let mut peak: f64 = 0.0;
-    for _ in 0..8000 {
-        let vz = if z > z_hold { -sink } else { 0.0 };
-        rig.set_vec("pivot.r", &[x, 0.0, z]);
-        rig.set_vec("pivot.v", &[60.0, 0.0, vz]);
-        rig.set_derivatives("pivot.r[1]", [60.0, 0.0]);
-        rig.set_derivatives("pivot.r[3]", [vz, 0.0]);
-        rig.step(h).unwrap();
-        x += 60.0 * h;
-        z = (z + vz * h).max(z_hold);
-        let touching = rig.get("in_contact") > 0.5;
-        hit |= touching;
-        left_deck |= hit && vz == 0.0 && !touching;
-        if left_deck {
-            peak = peak.max(rig.get("tip_height"));
-        }
-    }
-    assert!(hit && left_deck, "sink {sink}: the hook must hit and rebound");
-    peak
-}
-
 /// The FE hook rebounds higher the harder it strikes (3.6 < 4.0 < 5.0 m/s),
 /// as the rigid one does. No tolerance: an ordering.
 #[test]
 fn fe_rebound_height_rises_with_sink_speed() {
-    let peaks: Vec<f64> = [3.6, 4.0, 5.0].iter().map(|&s| fe_rebound_peak(s)).collect();
+    let peaks: Vec<f64> = [3.6, 4.0, 5.0].iter().map(|&s| rebound_peak::<HookFe>(s)).collect();
     println!("hook-fe peak rebound heights at 3.6, 4.0, 5.0 m/s: {peaks:?} m");
     assert!(peaks[0] > 0.0 && peaks[0] < peaks[1] && peaks[1] < peaks[2], "{peaks:?}");
 }

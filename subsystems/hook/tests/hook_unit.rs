@@ -2,6 +2,9 @@
 //! pendulum period, energy conservation, restitution, rebound against sink
 //! speed, the pivot load balance at rest, and parameter refusal.
 
+mod common;
+
+use common::rebound_peak;
 use tailhook_hook::HookRigid;
 use tailhook_interfaces::harness::UnitHarness;
 
@@ -138,47 +141,12 @@ fn rebound_velocity_ratio_is_the_restitution() {
     }
 }
 
-/// Peak tip height after the hook leaves the deck when the pivot flies at
-/// 60 m/s and sinks at `sink` m/s from 1.7 m (the tip then 0.125 m above the
-/// deck, the hook on its down stop) until it is 1.45 m up, then holds its
-/// height. The hook hits the deck at 1.575 m and is swung up by the last
-/// 0.125 m of sink; when the pivot stops the hook keeps that rate and flies
-/// off the deck.
-fn rebound_peak(sink: f64) -> f64 {
-    let mut rig = Rig::new();
-    rig.set("initial_theta", 75f64.to_radians());
-    rig.initialize().unwrap();
-    let h = 1e-4;
-    let z_hold = 1.45;
-    let (mut x, mut z) = (0.0, 1.7);
-    let (mut hit, mut left_deck) = (false, false);
-    let mut peak: f64 = 0.0;
-    for _ in 0..10000 {
-        let vz = if z > z_hold { -sink } else { 0.0 };
-        rig.set_vec("pivot.r", &[x, 0.0, z]);
-        rig.set_vec("pivot.v", &[60.0, 0.0, vz]);
-        rig.set_derivatives("pivot.r[1]", [60.0, 0.0]);
-        rig.set_derivatives("pivot.r[3]", [vz, 0.0]);
-        rig.step(h).unwrap();
-        x += 60.0 * h;
-        z = (z + vz * h).max(z_hold);
-        let touching = rig.get("in_contact") > 0.5;
-        hit |= touching;
-        left_deck |= hit && vz == 0.0 && !touching;
-        if left_deck {
-            peak = peak.max(rig.get("tip_height"));
-        }
-    }
-    assert!(hit && left_deck, "sink {sink}: the hook must hit and rebound");
-    peak
-}
-
 /// The harder the hook strikes, the higher it rebounds: the peak tip height
 /// after the impact rises strictly with the sink speed 3.6, 4.0, 5.0 m/s
 /// (the seed's rebound trend). No tolerance: an ordering.
 #[test]
 fn rebound_height_rises_with_sink_speed() {
-    let peaks: Vec<f64> = [3.6, 4.0, 5.0].iter().map(|&s| rebound_peak(s)).collect();
+    let peaks: Vec<f64> = [3.6, 4.0, 5.0].iter().map(|&s| rebound_peak::<HookRigid>(s)).collect();
     println!("peak rebound tip heights at 3.6, 4.0, 5.0 m/s: {peaks:?} m");
     assert!(peaks[0] > 0.0 && peaks[0] < peaks[1] && peaks[1] < peaks[2], "{peaks:?}");
 }
