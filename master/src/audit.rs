@@ -34,6 +34,11 @@ struct Pair {
     velocity_samples: History,
     force_samples: History,
     group: usize,
+    /// Work done so far on the owner (as it saw it) and on the other side
+    /// (minus the work of the force it produced on the velocity it was
+    /// given), J.
+    work_on_owner: f64,
+    work_on_other: f64,
 }
 
 struct Group {
@@ -136,6 +141,8 @@ impl EnergyAudit {
             velocity_samples: History::default(),
             force_samples: History::default(),
             group,
+            work_on_owner: 0.0,
+            work_on_other: 0.0,
         });
     }
 
@@ -173,10 +180,24 @@ impl EnergyAudit {
                 w_owner += weight * f_in * v_own;
                 w_other += weight * f_out * v_in;
             }
+            p.work_on_owner += h * w_owner;
+            p.work_on_other -= h * w_other;
             let g = &mut self.groups[p.group];
             g.owner_work += h * w_owner;
             g.other_work += h * w_other;
         }
+    }
+
+    /// Work done on each unit through its audited ports so far, J, as the
+    /// unit itself saw it (indexed like `sys.units`). The sum over units is
+    /// [`EnergyAudit::total_error`]: what the coupling created.
+    pub fn port_work_by_unit(&self, units: usize) -> Vec<f64> {
+        let mut w = vec![0.0; units];
+        for p in &self.pairs {
+            w[p.owner] += p.work_on_owner;
+            w[p.other] += p.work_on_other;
+        }
+        w
     }
 
     /// Net energy the coupling created so far, J (all pairs).

@@ -34,9 +34,12 @@ struct Metric {
     /// take the code at.
     labels: Vec<String>,
     at_metric: Option<usize>,
-    /// For max-within: the window, s, and the trigger time.
+    /// For max-within and mean-within: the window, s, and the trigger time;
+    /// for mean-within also the integral of the signal and the time covered.
     window: f64,
     trigger: Option<f64>,
+    integral: f64,
+    covered: f64,
     /// For max-drop-rate: the factor and the recent (t, x) history.
     scale: f64,
     history: std::collections::VecDeque<(f64, f64)>,
@@ -105,6 +108,7 @@ impl Metrics {
                     | MetricKind::IntervalChanges
                     | MetricKind::IntervalMaxima
                     | MetricKind::MaxWithin
+                    | MetricKind::MeanWithin
                     | MetricKind::MeanDropRate
             );
             let threshold = match (needs_threshold, threshold) {
@@ -130,6 +134,7 @@ impl Metrics {
                     MetricKind::IntervalChanges
                     | MetricKind::IntervalMaxima
                     | MetricKind::MaxWithin
+                    | MetricKind::MeanWithin
                     | MetricKind::MeanDropRate,
                     Some(list),
                 ) if list.len() == 1 => vec![find("when", &list[0])?],
@@ -137,6 +142,7 @@ impl Metrics {
                     MetricKind::IntervalChanges
                     | MetricKind::IntervalMaxima
                     | MetricKind::MaxWithin
+                    | MetricKind::MeanWithin
                     | MetricKind::MeanDropRate,
                     _,
                 ) => {
@@ -158,12 +164,12 @@ impl Metrics {
                 (_, Some(_)) => return Err(err("labels", "only label takes `labels`".into())),
                 (_, None) => Vec::new(),
             };
-            let windowed = matches!(kind, MetricKind::MaxWithin | MetricKind::MaxDropRate);
+            let windowed = matches!(kind, MetricKind::MaxWithin | MetricKind::MeanWithin | MetricKind::MaxDropRate);
             let window = match (windowed, window) {
                 (true, Some(w)) if w.is_finite() && *w > 0.0 => *w,
                 (true, _) => return Err(err("window", "this kind needs a window > 0 (s)".into())),
                 (false, Some(_)) => {
-                    return Err(err("window", "only max-within and max-drop-rate take a window".into()));
+                    return Err(err("window", "only max-within, mean-within and max-drop-rate take a window".into()));
                 }
                 (false, None) => 0.0,
             };
@@ -178,13 +184,13 @@ impl Metrics {
                 (false, None) => 1.0,
             };
             let at_metric = match (kind, at_metric) {
-                (MetricKind::Label, Some(m)) => Some(
+                (MetricKind::Label | MetricKind::Final, Some(m)) => Some(
                     items
                         .iter()
                         .position(|x: &Metric| &x.name == m)
                         .ok_or_else(|| err("at_metric", format!("\"{m}\" is not a metric listed before this one")))?,
                 ),
-                (_, Some(_)) => return Err(err("at_metric", "only label takes at_metric".into())),
+                (_, Some(_)) => return Err(err("at_metric", "only label and final take at_metric".into())),
                 (_, None) => None,
             };
             let stop_when = stop_when.as_ref().map(|s| find("stop_when", s)).transpose()?;
@@ -207,6 +213,8 @@ impl Metrics {
                 at_metric,
                 window,
                 trigger: None,
+                integral: 0.0,
+                covered: 0.0,
                 scale,
                 history: std::collections::VecDeque::new(),
                 stop_when,
@@ -242,9 +250,11 @@ impl Metrics {
             };
             match m.kind {
                 MetricKind::Final => {
-                    m.value = x;
-                    m.time = t;
-                    m.seen = true;
+                    if m.at_metric.is_none_or(|r| before[r].seen && before[r].time == t) {
+                        m.value = x;
+                        m.time = t;
+                        m.seen = true;
+                    }
                 }
                 MetricKind::Max | MetricKind::TimeOfMax => keep_max(x, x),
                 MetricKind::MaxAbs => keep_max(x.abs(), x.abs()),
@@ -334,6 +344,21 @@ impl Metrics {
                     if m.trigger.is_some_and(|t0| t <= t0 + m.window) {
                         keep_max(x, x);
                     }
+                }
+                MetricKind::MeanWithin => {
+                    // `time` holds the previous instant once triggered.
+                    if let Some(t0) = m.trigger {
+                        let dt = t.min(t0 + m.window) - m.time;
+                        if dt > 0.0 {
+                            m.integral += x * dt;
+                            m.covered += dt;
+                            m.value = m.integral / m.covered;
+                            m.seen = true;
+                        }
+                    } else if out(m.when[0]) > m.threshold {
+                        m.trigger = Some(t);
+                    }
+                    m.time = t;
                 }
                 MetricKind::DescentAfter => {
                     if m.start.is_none() && m.when.iter().any(|&s| out(s) > m.threshold) {

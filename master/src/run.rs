@@ -3,6 +3,7 @@
 
 use crate::algorithm::{self, StepControl, Verdict};
 use crate::audit::EnergyAudit;
+use crate::ledger::Ledger;
 use crate::metrics::Metrics;
 use crate::record::scene::Scene;
 use crate::record::{CsvRecorder, McapRecorder, Observer};
@@ -82,6 +83,7 @@ pub fn check(scenario: &Scenario, overrides: &[Override]) -> Result<System, RunE
     let mut sys = System::load(scenario, overrides, Verbosity::Quiet)?;
     Metrics::new(scenario, &sys)?;
     EnergyAudit::new(scenario, &sys)?;
+    Ledger::new(scenario, &sys)?;
     check_algorithm(scenario, &sys)?;
     Scene::resolve(&scenario.spec.scene, &sys, &scenario.file)?;
     sys.initialize(&scenario.clock).map_err(|f| {
@@ -95,6 +97,7 @@ pub fn run(scenario: &Scenario, opts: &RunOptions) -> Result<RunOutcome, RunErro
     let mut sys = System::load(scenario, &opts.overrides, opts.verbosity)?;
     let mut metrics = Metrics::new(scenario, &sys)?;
     let mut audit = EnergyAudit::new(scenario, &sys)?;
+    let mut ledger = Ledger::new(scenario, &sys)?;
     check_algorithm(scenario, &sys)?;
     let io = |path: &std::path::Path| {
         let path = path.to_path_buf();
@@ -144,6 +147,7 @@ pub fn run(scenario: &Scenario, opts: &RunOptions) -> Result<RunOutcome, RunErro
     }
     if failure.is_none() {
         audit.start(&sys, t0);
+        ledger.start(&sys);
         metrics.observe(t0, &sys);
         let master_values = |audit: &EnergyAudit, h: i64| {
             let mut v = vec![Clock::seconds(h)];
@@ -261,6 +265,7 @@ pub fn run(scenario: &Scenario, opts: &RunOptions) -> Result<RunOutcome, RunErro
         "metrics": metrics.to_json(),
         "coupling_energy_error_j": energy.as_ref().map(|e| e["coupling_energy_error_j"].clone()),
         "energy_audit": energy,
+        "energy_ledger": (!ledger.is_empty()).then(|| ledger.to_json(&sys, &audit)),
         "algorithm_report": algo.report(),
         "step_control": control.as_ref().map(StepControl::report),
         "recording": "recording.mcap",

@@ -75,6 +75,32 @@ pub struct ScenarioSpec {
     /// Foxglove 3D replay items ([`crate::record::scene`]).
     #[serde(default)]
     pub scene: crate::record::scene::SceneSpec,
+    /// The energy ledger per unit ([`crate::ledger`]): which outputs of
+    /// each unit are its kinetic, potential, strain, dissipated energy and
+    /// the work of sources outside the system.
+    #[serde(default)]
+    pub ledger: IndexMap<String, LedgerSpec>,
+}
+
+/// One `[ledger.UNIT]` table: the unit's energy outputs (J) by category;
+/// each category is the sum of the outputs listed.
+#[derive(Debug, Clone, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct LedgerSpec {
+    #[serde(default)]
+    pub kinetic: Vec<String>,
+    /// Gravity (and any other potential the unit keeps).
+    #[serde(default)]
+    pub potential: Vec<String>,
+    /// Elastic energy: springs, gas, strain, contact.
+    #[serde(default)]
+    pub strain: Vec<String>,
+    /// Energy dissipated so far (a running total).
+    #[serde(default)]
+    pub dissipated: Vec<String>,
+    /// Work done on the unit by sources outside the system (thrust, aero).
+    #[serde(default)]
+    pub external_work: Vec<String>,
 }
 
 /// One `[[plots]]` entry.
@@ -399,15 +425,16 @@ pub struct MetricSpec {
     /// For `label`: the names of the codes 1, 2, ... of the signal.
     #[serde(default)]
     pub labels: Option<Vec<String>>,
-    /// For `max-within`: the window after the trigger; for `max-drop-rate`:
+    /// For `max-within` and `mean-within`: the window after the trigger; for `max-drop-rate`:
     /// the averaging window, s.
     #[serde(default)]
     pub window: Option<f64>,
     /// For `max-drop-rate` and `mean-drop-rate`: a factor on the rate (default 1).
     #[serde(default)]
     pub scale: Option<f64>,
-    /// For `label`: take the code when this earlier metric last took its
-    /// value (its time), not at the end: the region at the stress peak.
+    /// For `label` and `final`: take the code (the value) when this earlier
+    /// metric last took its value (its time), not at the end: the region at
+    /// the stress peak, the hook point's speed at engagement.
     #[serde(default)]
     pub at_metric: Option<String>,
     /// Any kind: stop observing once this `unit.output` exceeds 0.5 (e.g.
@@ -419,7 +446,7 @@ pub struct MetricSpec {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum MetricKind {
-    /// Value at the end of the run.
+    /// Value at the end of the run (with `at_metric`: at that metric's time).
     Final,
     Max,
     Min,
@@ -455,6 +482,11 @@ pub enum MetricKind {
     /// the `when` signal exceeds `threshold` (the engagement force: the
     /// peak of the hook-cable force in the impact after first contact).
     MaxWithin,
+    /// The time mean of the signal over `window` seconds after the first
+    /// instant the `when` signal exceeds `threshold` (each macro step's
+    /// value weighted by the step): the engagement force as the plateau of
+    /// the first impact, before the tension wave returns from the sheaves.
+    MeanWithin,
     /// The largest mean rate of decrease over `window` seconds,
     /// (x(t - window) - x(t)) / window, times `scale`: a deceleration in g
     /// from a velocity (scale = 1 / 9.80665) without the noise of a

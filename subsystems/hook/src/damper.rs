@@ -8,7 +8,11 @@
 //! Compression x = L0 - L with L = |A - B| and L0 the length at theta_0.
 //! Force along the bar, positive pushing A and B apart:
 //! F = p0 A_d (V0 / (V0 - A_d x))^n - p_atm A_d + c xdot |xdot|, with
-//! c = c_+ in compression (xdot > 0) and c_- in extension.
+//! c = c_+ in compression (xdot > 0) and c_- in extension, the orifice
+//! term capped at the relief valve's p_relief A_d if it has one (a
+//! hydraulic snubber holds no more than its relief setting; without one
+//! the cable's pull on an engaged hook, swinging it up at 20 rad/s, drives
+//! the calibrated orifice to 200 kN, a 200 MPa drop across the piston).
 //! A piston area of 0 removes the damper.
 
 use crate::params::{HookParams, STANDARD_ATMOSPHERE};
@@ -50,6 +54,11 @@ pub struct HoldDownDamper {
     /// Orifice coefficient in extension c_-, N s^2/m^2. Default 4e3 [E]
     /// (stiffer: damps the hook's return swing onto the deck).
     pub damping_extension: f64,
+    /// Relief valve setting: the largest orifice pressure drop, Pa. Default
+    /// 0: no relief valve (the calibrated engagement case needs the full
+    /// orifice force to hold the hook down at touchdown; with a 20.7 MPa,
+    /// 3000 psi, relief on the 1e-3 m^2 piston the hook is thrown 1.1 m up).
+    pub relief_pressure: f64,
 }
 
 impl Default for HoldDownDamper {
@@ -66,6 +75,7 @@ impl Default for HoldDownDamper {
             atmospheric_pressure: STANDARD_ATMOSPHERE,
             damping_compression: 3e3,
             damping_extension: 4e3,
+            relief_pressure: 0.0,
         }
     }
 }
@@ -96,9 +106,10 @@ impl HoldDownDamper {
         }
         let p = self.pressure(x);
         let c = if x_rate > 0.0 { self.damping_compression } else { self.damping_extension };
+        let relief = if self.relief_pressure > 0.0 { self.relief_pressure * self.area } else { f64::INFINITY };
         DamperForce {
             gas: (p - self.atmospheric_pressure) * self.area,
-            orifice: c * x_rate * x_rate.abs(),
+            orifice: (c * x_rate * x_rate.abs()).clamp(-relief, relief),
             pressure: p,
         }
     }
@@ -184,6 +195,13 @@ impl HoldDownDamper {
                 return Err(UnitError::parameter(name, c, ">= 0 (N.s2/m2)"));
             }
         }
+        if !(self.relief_pressure.is_finite() && self.relief_pressure >= 0.0) {
+            return Err(UnitError::parameter(
+                "damper_relief_pressure",
+                self.relief_pressure,
+                ">= 0 (Pa; 0: no relief valve)",
+            ));
+        }
         // The gas must not be compressed to zero volume within the joint range.
         let need = self.area * self.stroke(hook.theta_min, hook.theta_max);
         if !(self.gas_volume.is_finite() && self.gas_volume > need) {
@@ -220,5 +238,23 @@ mod tests {
         let stroke = d.stroke(0.0, 75f64.to_radians());
         assert!((stroke - (d.length_at(75f64.to_radians()) - d.length_at(0.0))).abs() < 1e-12);
         assert!((stroke - 0.285).abs() < 1e-3 && d.gas_volume > d.area * stroke, "{stroke}");
+    }
+
+    /// The orifice force follows c v |v| up to the relief setting p_relief
+    /// A_d and stays there (both directions); the gas force is untouched.
+    #[test]
+    fn relief_valve_caps_the_orifice_force() {
+        let d = HoldDownDamper { relief_pressure: 20.7e6, ..HoldDownDamper::default() };
+        let cap = d.relief_pressure * d.area;
+        let slow = d.force(0.1, 1.0);
+        assert!((slow.orifice - d.damping_compression).abs() < 1e-9, "{slow:?}");
+        let v_open = (cap / d.damping_compression).sqrt();
+        for v in [1.01 * v_open, 3.0 * v_open, 30.0] {
+            assert!((d.force(0.1, v).orifice - cap).abs() < 1e-9 * cap);
+            assert!((d.force(0.1, -v).orifice + cap).abs() < 1e-9 * cap);
+            assert_eq!(d.force(0.1, v).gas, slow.gas);
+        }
+        let open = HoldDownDamper { relief_pressure: 0.0, ..d };
+        assert!((open.force(0.1, 30.0).orifice - 900.0 * d.damping_compression).abs() < 1e-6);
     }
 }

@@ -78,6 +78,10 @@ pub struct Evaluation {
     pub damper_length: f64,
     pub damper_compression: f64,
     pub damper: crate::damper::DamperForce,
+    /// The damper's force on the hook at B, N, and B relative to the pivot,
+    /// m, both in D: a load on the shank between the pivot and B.
+    pub damper_on_hook: Vector3<f64>,
+    pub damper_point: Vector3<f64>,
     /// Power dissipated by the orifice, contact damping and stop damping, W.
     pub dissipation: f64,
     /// Load on the fuselage at the pivot, D (moment about the pivot).
@@ -163,6 +167,7 @@ pub fn evaluate(
     let (mut damper_length, mut damper_compression) = (0.0, 0.0);
     let mut damper = crate::damper::DamperForce::default();
     let mut m_damper = Vector3::zeros();
+    let (mut damper_on_hook, mut damper_point) = (Vector3::zeros(), Vector3::zeros());
     let mut damper_dissipation = 0.0;
     if dm.enabled() {
         let r_a = d.q * Vector3::from(dm.attach_body);
@@ -175,7 +180,9 @@ pub fn evaluate(
         let x_rate = -dir.dot(&v_rel);
         damper_compression = dm.length_at(dm.theta_0) - damper_length;
         damper = dm.force(damper_compression, x_rate);
-        m_damper = r_b.cross(&(dir * (damper.gas + damper.orifice)));
+        damper_on_hook = dir * (damper.gas + damper.orifice);
+        damper_point = r_b;
+        m_damper = r_b.cross(&damper_on_hook);
         damper_dissipation = damper.orifice * x_rate;
     }
 
@@ -219,6 +226,8 @@ pub fn evaluate(
         damper_length,
         damper_compression,
         damper,
+        damper_on_hook,
+        damper_point,
         dissipation: contact_dissipation + damper_dissipation + joint_dissipation,
         pivot_force,
         pivot_moment,

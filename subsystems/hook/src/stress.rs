@@ -2,7 +2,9 @@
 //!
 //! The shank is a straight round tube from the pivot (s = 0) to the hook
 //! point (s = L). The section at s carries the load on the part beyond it:
-//! the tip load (contact plus cable) and the cable moment at r_tip, and the
+//! the tip load (contact plus cable) and the cable moment at r_tip, the
+//! hold-down damper's force at its attachment B for sections between the
+//! pivot and B, and the
 //! shank's own weight and inertia, q(s') = (m / L)(g - a(s')) per unit
 //! length with a(s') = a_P + alpha x r(s') + omega x (omega x r(s'))
 //! (uniform mass per length for the stress; the dynamics use cg_distance).
@@ -44,9 +46,13 @@ fn section_load(p: &HookParams, e: &Evaluation, d: &Drive, s: f64) -> (Vector3<f
     let b = -(e.alpha.cross(&shank) + e.omega.cross(&e.omega.cross(&shank))) * per_length;
     let tip_load = e.contact.force + d.f_head;
     let (l2, s2) = (len * len, s * s);
-    let force = tip_load + a * (len - s) + b * (0.5 * (l2 - s2));
+    let mut force = tip_load + a * (len - s) + b * (0.5 * (l2 - s2));
     let lever = a * (0.5 * (len - s).powi(2)) + b * ((len * l2 - s * s2) / 3.0 - 0.5 * s * (l2 - s2));
-    let moment = shank.cross(&tip_load) * (len - s) + d.m_head + shank.cross(&lever);
+    let mut moment = shank.cross(&tip_load) * (len - s) + d.m_head + shank.cross(&lever);
+    if shank.dot(&e.damper_point) > s {
+        force += e.damper_on_hook;
+        moment += (e.damper_point - shank * s).cross(&e.damper_on_hook);
+    }
     (force, moment)
 }
 
@@ -88,7 +94,9 @@ mod tests {
     /// load on the head: 1e-6 of the largest component.
     #[test]
     fn closed_form_section_load_matches_the_integral() {
-        let p = HookParams::default();
+        // Without the damper: its point load is checked at the pivot below.
+        let damper = crate::damper::HoldDownDamper { area: 0.0, ..Default::default() };
+        let p = HookParams { damper, ..HookParams::default() };
         let law = contact_law(&p);
         let d = Drive {
             t: 0.0,
@@ -121,5 +129,39 @@ mod tests {
             let scale = force.amax().max(moment.amax());
             assert!((fc - force).amax() < 1e-6 * scale && (mc - moment).amax() < 1e-6 * scale, "s {s}");
         }
+    }
+
+    /// Regression (the peak engagement stress sat at 0.19 m, between the
+    /// pivot and the damper's attachment at 0.25 m, because those sections
+    /// left the damper's force out): the section at the pivot carries only
+    /// the joint torques, so with the slender-rod mass properties the
+    /// dynamics use, its moment about the pitch axis vanishes inside the
+    /// stops and about the yaw axis is the lateral spring-damper's, to 1e-9
+    /// of the tip load's moment (round-off), while the orifice pushes 20 kN.
+    #[test]
+    fn pivot_section_carries_only_the_joint_torques_with_the_damper_acting() {
+        let p = HookParams::default();
+        assert!((p.cg_distance - 0.5 * p.length).abs() < 1e-12);
+        assert!((p.inertia_pitch - p.mass * p.length * p.length / 3.0).abs() < 1e-9);
+        let law = contact_law(&p);
+        let d = Drive {
+            t: 0.0,
+            r: Vector3::new(0.0, 0.0, 3.0),
+            q: UnitQuaternion::from_euler_angles(0.05, 0.02, 0.1),
+            v: Vector3::new(60.0, 0.0, -4.0),
+            w: Vector3::new(0.1, -0.2, 0.05),
+            acc: Vector3::new(-20.0, 1.0, 5.0),
+            alpha: Vector3::new(0.2, 0.5, -0.1),
+            f_head: Vector3::new(-6e4, 1e3, 1e4),
+            m_head: Vector3::new(50.0, -20.0, 10.0),
+        };
+        let x = [0.9, -15.0, 0.05, 0.5];
+        let e = evaluate(&p, &law, &x, &d, &mut TangentialState::default(), 0.0);
+        assert!(e.damper.orifice.abs() > 1e4, "the orifice must act: {:?}", e.damper);
+        let (_, m0) = section_load(&p, &e, &d, 0.0);
+        let scale = (d.f_head.norm()) * p.length;
+        let lateral = -p.lateral_stiffness * x[2] - p.lateral_damping * x[3];
+        assert!(e.frame.u1.dot(&m0).abs() < 1e-9 * scale, "pitch {}", e.frame.u1.dot(&m0));
+        assert!((e.frame.u2.dot(&m0) + lateral).abs() < 1e-9 * scale, "yaw {} vs {lateral}", e.frame.u2.dot(&m0));
     }
 }
