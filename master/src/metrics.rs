@@ -40,6 +40,8 @@ struct Metric {
     trigger: Option<f64>,
     integral: f64,
     covered: f64,
+    /// For max-within: the moving-mean length, s (0: none), over `history`.
+    average: f64,
     /// For max-drop-rate: the factor and the recent (t, x) history.
     scale: f64,
     history: std::collections::VecDeque<(f64, f64)>,
@@ -71,6 +73,7 @@ impl Metrics {
                 when,
                 labels,
                 window,
+                average,
                 at_metric,
                 stop_when,
                 scale,
@@ -173,6 +176,12 @@ impl Metrics {
                 }
                 (false, None) => 0.0,
             };
+            let average = match (kind, average) {
+                (MetricKind::MaxWithin, Some(a)) if a.is_finite() && *a >= 0.0 => *a,
+                (MetricKind::MaxWithin, Some(_)) => return Err(err("average", "expected a duration >= 0 (s)".into())),
+                (_, Some(_)) => return Err(err("average", "only max-within takes an average".into())),
+                (_, None) => 0.0,
+            };
             let rate = matches!(kind, MetricKind::MaxDropRate | MetricKind::MeanDropRate);
             let scale = match (rate, scale) {
                 (true, Some(s)) if s.is_finite() => *s,
@@ -215,6 +224,7 @@ impl Metrics {
                 trigger: None,
                 integral: 0.0,
                 covered: 0.0,
+                average,
                 scale,
                 history: std::collections::VecDeque::new(),
                 stop_when,
@@ -341,6 +351,15 @@ impl Metrics {
                     if m.trigger.is_none() && out(m.when[0]) > m.threshold {
                         m.trigger = Some(t);
                     }
+                    let x = if m.average > 0.0 {
+                        m.history.push_back((t, x));
+                        while m.history.front().is_some_and(|&(tf, _)| tf <= t - m.average * (1.0 - 1e-9)) {
+                            m.history.pop_front();
+                        }
+                        m.history.iter().map(|&(_, v)| v).sum::<f64>() / m.history.len() as f64
+                    } else {
+                        x
+                    };
                     if m.trigger.is_some_and(|t0| t <= t0 + m.window) {
                         keep_max(x, x);
                     }

@@ -45,6 +45,48 @@ fn level_case_is_arrested_inside_the_mk7_envelope() {
     assert!(engine > 0.7 * input && engine < input, "engine {engine} J of {input} J");
     let coupling = s["coupling_energy_error_j"].as_f64().unwrap().abs();
     assert!(coupling < 1e-3 * kinetic, "coupling energy error {coupling} J");
+    println!("energy ledger: {}", serde_json::to_string_pretty(&s["energy_ledger"]).unwrap());
+}
+
+/// The strain behind the kink and the force on the projectile when a
+/// straight string (EA, m per metre, pretension T0) is struck transversely
+/// at a constant speed `v` (Smith, McCrackin and Schiefer 1958):
+/// v^2 = c^2 [2 (e - e0) sqrt(e (1 + e)) - (e - e0)^2], the kink's speed
+/// U = c [sqrt(e (1 + e)) - (e - e0)], force 2 EA e sin(atan(v / U)).
+fn transverse_impact_force(v: f64, ea: f64, m: f64, t0: f64) -> f64 {
+    let c = (ea / m).sqrt();
+    let e0 = t0 / ea;
+    let speed2 = |e: f64| c * c * (2.0 * (e - e0) * (e * (1.0 + e)).sqrt() - (e - e0).powi(2));
+    let (mut lo, mut hi) = (e0, 0.1);
+    for _ in 0..200 {
+        let mid = 0.5 * (lo + hi);
+        if speed2(mid) > v * v { hi = mid } else { lo = mid }
+    }
+    let e = 0.5 * (lo + hi);
+    let u = c * ((e * (1.0 + e)).sqrt() - (e - e0));
+    2.0 * ea * e * (v / u).atan().sin()
+}
+
+/// The engagement force (README: the mean hook-cable force from first
+/// contact until the tension wave returns from the deck sheaves, 11.9 ms)
+/// against the transverse-impact closed form for the pendant's EA 40 MN,
+/// 4.4 kg/m, 5 kN pretension at the head's mean forward speed over that
+/// window (the hook swings back as the cable pulls it, 57.5 -> 48.5 m/s at
+/// d = 4 m). The closed form is for a constant speed on a straight,
+/// unsupported string; the head slows through the window and the pendant
+/// lies sagged on its supports, so the force may fall short of it: band
+/// 0.75-1.05 (measured 0.94 at d = 4 m: 62 kN against 66 kN; the paper's
+/// 54 kN lies in the band too). The instantaneous peak (the hook's own
+/// impact) is reported beside it and is higher than the mean.
+#[test]
+fn engagement_force_is_the_transverse_impact_of_the_pendant() {
+    let s = run(&[("master.stop_time", toml::Value::Float(0.12))]);
+    let force = num(&s, "engagement_force_n");
+    let speed = num(&s, "engagement_hook_mean_speed_m_s");
+    let closed = transverse_impact_force(speed, 40e6, 4.4, 5e3);
+    println!("engagement force {force} N at a mean {speed} m/s; closed form {closed} N");
+    assert!((0.75..=1.05).contains(&(force / closed)), "{force} N vs closed form {closed} N");
+    assert!(num(&s, "engagement_peak_force_n") > force);
 }
 
 /// Seed 4.2: at d = 10 m the main wheels roll over the pendant before the

@@ -46,6 +46,35 @@ signal = "mass.body.v[3]"
 when = ["mass.body.r[3]"]
 threshold = 3.0
 window = 0.2
+
+[[metrics]]
+name = "mean_speed_after_3_m_m_s"
+kind = "mean-within"
+signal = "mass.body.v[3]"
+when = ["mass.body.r[3]"]
+threshold = 3.0
+window = 0.2
+
+[[metrics]]
+name = "averaged_height_after_3_m_m"
+kind = "max-within"
+signal = "mass.body.r[3]"
+when = ["mass.body.r[3]"]
+threshold = 3.0
+window = 1.0
+average = 0.1
+
+[[metrics]]
+name = "time_at_3_m_s"
+kind = "first-time-above"
+signal = "mass.body.r[3]"
+threshold = 3.0
+
+[[metrics]]
+name = "speed_at_3_m_m_s"
+kind = "final"
+signal = "mass.body.v[3]"
+at_metric = "time_at_3_m_s"
 "#,
         scale = 1.0 / G
     );
@@ -60,4 +89,21 @@ window = 0.2
     // step's change (g * 1 ms = 0.0098 m/s).
     let t3 = (10.0 - (100.0 - 2.0 * G * 3.0f64).sqrt()) / G;
     assert!((get("speed_after_3_m_m_s") - (10.0 - G * t3)).abs() < G * 1e-3, "{m}");
+    // The same speed taken at the trigger's instant by `final` at_metric.
+    assert!((get("speed_at_3_m_m_s") - (10.0 - G * t3)).abs() < G * 1e-3, "{m}");
+    // The speed falls linearly, so its time mean over the 0.2 s after the
+    // trigger is its value 0.1 s later: the grid shifts the window by less
+    // than a step (same bound).
+    assert!((get("mean_speed_after_3_m_m_s") - (10.0 - G * (t3 + 0.1))).abs() < G * 1e-3, "{m}");
+    // The apex is 100 / (2 g) = 5.0986 m at t = 10 / g; the largest 0.1 s
+    // moving mean of a parabola is the window centred on the apex, whose
+    // mean is the apex minus g (0.1)^2 / 24 (the mean of g tau^2 / 2 over
+    // |tau| < 0.05): a sample mean of 100 steps, exact to O(step^2) = 1e-6,
+    // and the window's position on the grid adds at most g h^2 / 8.
+    let apex = 100.0 / (2.0 * G) - G * 0.01 / 24.0;
+    assert!(
+        (get("averaged_height_after_3_m_m") - apex).abs() < 2e-5,
+        "{} vs {apex}",
+        get("averaged_height_after_3_m_m")
+    );
 }

@@ -429,6 +429,12 @@ pub struct MetricSpec {
     /// the averaging window, s.
     #[serde(default)]
     pub window: Option<f64>,
+    /// For `max-within`: take the maximum of the signal's moving mean over
+    /// this many seconds (macro steps weighted equally), not of the signal:
+    /// a load spike much shorter than a structure's period is an impulse it
+    /// cannot follow quasi-statically. Default 0: the signal itself.
+    #[serde(default)]
+    pub average: Option<f64>,
     /// For `max-drop-rate` and `mean-drop-rate`: a factor on the rate (default 1).
     #[serde(default)]
     pub scale: Option<f64>,
