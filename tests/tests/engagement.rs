@@ -45,7 +45,18 @@ fn level_case_is_arrested_inside_the_mk7_envelope() {
     assert!(engine > 0.7 * input && engine < input, "engine {engine} J of {input} J");
     let coupling = s["coupling_energy_error_j"].as_f64().unwrap().abs();
     assert!(coupling < 1e-3 * kinetic, "coupling energy error {coupling} J");
-    println!("energy ledger: {}", serde_json::to_string_pretty(&s["energy_ledger"]).unwrap());
+    // The energy ledger per unit closes: the units' residuals plus the
+    // coupling's error within 2 % of the energy the run accounts for (the
+    // issue's band; measured 0.76 %). Regression: the pendant booked its
+    // contact and dashpot dissipation with the half-step velocities the
+    // forces were evaluated with, and its own books missed 3.7 MJ of the
+    // 42.4 MJ the hook did on it (closure 8.4 %).
+    let ledger = &s["energy_ledger"];
+    println!("energy ledger: {}", serde_json::to_string_pretty(ledger).unwrap());
+    let closure = ledger["closure"].as_f64().unwrap();
+    assert!(closure < 0.02, "energy ledger closes to {closure}");
+    let cable = ledger["units"]["cable"]["residual_j"].as_f64().unwrap();
+    assert!(cable.abs() < 0.02 * kinetic, "cable residual {cable} J");
 }
 
 /// The strain behind the kink and the force on the projectile when a

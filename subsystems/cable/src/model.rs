@@ -243,7 +243,6 @@ impl Pendant {
         let mut elastic = self.deck.elastic_energy;
         if let Some(h) = head {
             loads.head = self.hook.apply(&mut self.rope, h, dt);
-            self.ledger.dissipated_hook += loads.head.dissipated;
             self.ledger.work_head -= (loads.head.force.dot(&h.v) + loads.head.moment.dot(&h.w)) * dt;
             elastic += loads.head.elastic_energy;
         }
@@ -267,8 +266,12 @@ impl Pendant {
         let ea = self.rope.ea;
         let conjugate = |t: f64| t * (1.0 + 0.5 * t / ea);
         let pull = [conjugate(self.rope.tension[0]), conjugate(self.rope.tension[last])];
-        self.ledger.dissipated_axial += self.rope.damper_power * dt;
         self.ledger.dissipated_damping += self.rope.step(dt, self.params.mass_damping);
+        self.ledger.dissipated_axial += self.rope.damper_power * dt;
+        if head.is_none() {
+            self.hook.clear();
+        }
+        self.ledger.dissipated_hook += self.hook.dissipation(&self.rope, loads.head.elastic_energy, dt);
         if let Some(g) = &mut self.gear {
             let before = g.payout();
             g.step(dt, pull);

@@ -69,9 +69,20 @@ pub struct Rope {
     /// Element dampers c_e = 2 xi_a sqrt(k_e m_r), N.s/m (k_e = EA / L_e,
     /// m_r the reduced mass of the element's nodes).
     pub damper: Vec<f64>,
-    /// Power the element dampers took out at the last evaluation, W.
+    /// Power the element dampers took out over the last step, W: their
+    /// forces of [`Rope::internal_forces`] times the step's centred
+    /// velocities, known after [`Rope::step`] (the half-step velocities the
+    /// forces were evaluated with overstate it wherever the chain rings near
+    /// its highest frequency, where consecutive half-step velocities have
+    /// opposite signs).
     #[serde(skip)]
     pub damper_power: f64,
+    /// Each element's damper force on its left node, N (minus it on the right).
+    #[serde(skip)]
+    pub damper_force: Vec<Vector3<f64>>,
+    /// The last step's centred node velocities, m/s.
+    #[serde(skip)]
+    pub centred_velocity: Vec<Vector3<f64>>,
     /// Interior nodes that carry a bending spring: lo..hi.
     pub bend_range: (usize, usize),
     /// Node loads of the current step (filled by the caller after
@@ -132,6 +143,8 @@ impl Rope {
             damping_ratio: 0.0,
             damper: vec![0.0; rest.len()],
             damper_power: 0.0,
+            damper_force: vec![Vector3::zeros(); rest.len()],
+            centred_velocity: vec![Vector3::zeros(); n],
             stiffness: rest.iter().map(|l| ea / l).collect(),
             base_load: vec![Vector3::zeros(); n],
             rest,
@@ -183,6 +196,10 @@ impl Rope {
             self.force.resize(self.x.len(), Vector3::zeros());
             self.tension.resize(self.rest.len(), 0.0);
         }
+        if self.damper_force.len() != self.rest.len() || self.centred_velocity.len() != self.x.len() {
+            self.damper_force.resize(self.rest.len(), Vector3::zeros());
+            self.centred_velocity.resize(self.x.len(), Vector3::zeros());
+        }
     }
 
     /// Resets the loads to the constant loads plus the element forces at
@@ -202,8 +219,8 @@ impl Rope {
         let ne = n - 1;
         let (stiffness, rest, damper, tension) =
             (&self.stiffness[..ne], &self.rest[..ne], &self.damper[..ne], &mut self.tension[..ne]);
+        let damper_force = &mut self.damper_force[..ne];
         let damped = self.damping_ratio > 0.0;
-        let mut power = 0.0;
         let mut carry = Vector3::zeros();
         for e in 0..ne {
             let d = x[e + 1] - x[e];
@@ -215,23 +232,24 @@ impl Rope {
                 tension[e] = t;
                 let inv_l = 1.0 / l;
                 let mut total = t;
+                damper_force[e] = Vector3::zeros();
                 if damped {
                     // Extension rate from the half-step velocities; the
                     // total stays tension-only.
                     let rate = d.dot(&(v[e + 1] - v[e])) * inv_l;
                     let fd = (damper[e] * rate).max(-t);
-                    power += fd * rate;
+                    damper_force[e] = d * (fd * inv_l);
                     total += fd;
                 }
                 fe = d * (total * inv_l);
             } else {
                 tension[e] = 0.0;
+                damper_force[e] = Vector3::zeros();
             }
             f[e] = base[e] + carry + fe;
             carry = -fe;
         }
         f[ne] = base[ne] + carry;
-        self.damper_power = power;
         if self.bending > 0.0 {
             let k = self.bending;
             let (lo, hi) = self.bend_range;
@@ -252,12 +270,16 @@ impl Rope {
         self.previous_step = dt;
         let n = self.x.len();
         let (x, v, f, w) = (&mut self.x[..n], &mut self.v[..n], &self.force[..n], &self.inv_mass[..n]);
+        let vc = &mut self.centred_velocity[..n];
         if alpha == 0.0 {
             // A held node (w = 0) keeps its velocity and moves with it.
             for i in 0..n {
+                let v0 = v[i];
                 v[i] += f[i] * (h * w[i]);
+                vc[i] = 0.5 * (v0 + v[i]);
                 x[i] += v[i] * dt;
             }
+            self.damper_power = self.centred_damper_power();
             return 0.0;
         }
         let a = 0.5 * alpha * h;
@@ -265,17 +287,28 @@ impl Rope {
         let mut damped = 0.0;
         for i in 0..n {
             if w[i] == 0.0 {
+                vc[i] = v[i];
                 x[i] += v[i] * dt;
                 continue;
             }
             let v0 = v[i];
             let v1 = v0 * keep + f[i] * (scale * w[i]);
-            let vc = 0.5 * (v0 + v1);
-            damped += alpha * self.mass[i] * vc.norm_squared() * h;
+            vc[i] = 0.5 * (v0 + v1);
+            damped += alpha * self.mass[i] * vc[i].norm_squared() * h;
             v[i] = v1;
             x[i] += v1 * dt;
         }
+        self.damper_power = self.centred_damper_power();
         damped
+    }
+
+    /// The element dampers' power with the centred velocities, W.
+    fn centred_damper_power(&self) -> f64 {
+        if self.damping_ratio == 0.0 {
+            return 0.0;
+        }
+        let vc = &self.centred_velocity;
+        self.damper_force.iter().enumerate().map(|(e, fd)| fd.dot(&(vc[e + 1] - vc[e]))).sum()
     }
 
     /// Kinetic energy with the half-step velocities, J.

@@ -45,8 +45,6 @@ pub struct HeadLoad {
     pub normal: f64,
     /// Index of the capsule carrying the largest normal force (none: no contact).
     pub region: Option<usize>,
-    /// Energy dissipated over the step, J.
-    pub dissipated: f64,
     /// Elastic energy stored in the contact, J.
     pub elastic_energy: f64,
 }
@@ -58,11 +56,37 @@ pub struct HookContact {
     pub radius: f64,
     /// Stick springs, one per element.
     pub state: Vec<TangentialState>,
+    /// The contact's elastic energy at the previous evaluation, J.
+    #[serde(default)]
+    pub elastic_before: f64,
+    /// This evaluation's contacts, for the dissipation once the rope has
+    /// stepped ([`HookContact::dissipation`]).
+    #[serde(skip)]
+    records: Vec<Record>,
+}
+
+/// One element's contact at an evaluation.
+#[derive(Debug, Clone, Copy)]
+struct Record {
+    element: usize,
+    /// Closest point on the element, 0 at node e, 1 at node e + 1.
+    s: f64,
+    /// Force on the cable, N.
+    force: Vector3<f64>,
+    /// The head's velocity at the contact's surface point, m/s.
+    head_velocity: Vector3<f64>,
 }
 
 impl HookContact {
     pub fn new(law: PenaltyContact, geometry: HeadGeometry, radius: f64, elements: usize) -> Self {
-        Self { law, geometry, radius, state: vec![TangentialState::default(); elements] }
+        Self {
+            law,
+            geometry,
+            radius,
+            state: vec![TangentialState::default(); elements],
+            elastic_before: 0.0,
+            records: Vec::new(),
+        }
     }
 
     /// Bounding sphere of the chain in the head frame: centre and radius, m.
@@ -89,6 +113,7 @@ impl HookContact {
             (head.r + head.rot * Vector3::from(c.a), head.r + head.rot * Vector3::from(c.b), c.radius)
         });
         let mut out = HeadLoad::default();
+        self.records.clear();
         let mut weighted = Vector3::zeros();
         let mut by_region = [0.0; HEAD_CAPSULE_COUNT];
         for e in 0..rope.elements() {
@@ -129,7 +154,7 @@ impl HookContact {
             weighted += (surface - head.r) * c.normal.abs();
             out.normal += c.normal;
             by_region[k] += c.normal;
-            out.dissipated += -c.viscous * normal.dot(&point.relative_velocity) * dt + c.friction_work;
+            self.records.push(Record { element: e, s, force: c.force, head_velocity: v_head });
             out.elastic_energy += c.elastic_energy;
         }
         if out.normal > 0.0 {
@@ -137,5 +162,34 @@ impl HookContact {
             out.region = (0..HEAD_CAPSULE_COUNT).max_by(|&i, &j| by_region[i].total_cmp(&by_region[j]));
         }
         out
+    }
+
+    /// Energy the contact dissipated over the step of `dt` just taken, J:
+    /// the work both bodies did on it (its forces against the relative
+    /// velocity, the rope's centred velocity of that step) minus what it
+    /// stored, `elastic_now` against the previous evaluation's. Booked
+    /// with the half-step velocities the forces were evaluated with, the
+    /// viscous and friction work of nodes ringing against the head came to
+    /// 2.2 MJ over the arrest while the pendant's net work was 0.2 MJ.
+    /// Call once per sub-step, after the rope's step (with no records and 0
+    /// when the head is absent).
+    pub fn dissipation(&mut self, rope: &Rope, elastic_now: f64, dt: f64) -> f64 {
+        let vc = &rope.centred_velocity;
+        let work: f64 = self
+            .records
+            .iter()
+            .map(|r| {
+                let v_cable = vc[r.element] * (1.0 - r.s) + vc[r.element + 1] * r.s;
+                -r.force.dot(&(v_cable - r.head_velocity)) * dt
+            })
+            .sum();
+        let stored = elastic_now - self.elastic_before;
+        self.elastic_before = elastic_now;
+        work - stored
+    }
+
+    /// No head this step: no contacts.
+    pub fn clear(&mut self) {
+        self.records.clear();
     }
 }
