@@ -83,6 +83,12 @@ pub struct Rope {
     /// The last step's centred node velocities, m/s.
     #[serde(skip)]
     pub centred_velocity: Vec<Vector3<f64>>,
+    /// Axis-aligned box around the node positions, m (lower, upper
+    /// corner): the broad phase that lets a contact far from the whole
+    /// pendant skip its node loop. Kept by [`Rope::step`] and
+    /// [`Rope::ensure_scratch`].
+    #[serde(skip)]
+    pub bounds: [Vector3<f64>; 2],
     /// Interior nodes that carry a bending spring: lo..hi.
     pub bend_range: (usize, usize),
     /// Node loads of the current step (filled by the caller after
@@ -145,6 +151,7 @@ impl Rope {
             damper_power: 0.0,
             damper_force: vec![Vector3::zeros(); rest.len()],
             centred_velocity: vec![Vector3::zeros(); n],
+            bounds: bounding_box(&x),
             stiffness: rest.iter().map(|l| ea / l).collect(),
             base_load: vec![Vector3::zeros(); n],
             rest,
@@ -199,6 +206,7 @@ impl Rope {
         if self.damper_force.len() != self.rest.len() || self.centred_velocity.len() != self.x.len() {
             self.damper_force.resize(self.rest.len(), Vector3::zeros());
             self.centred_velocity.resize(self.x.len(), Vector3::zeros());
+            self.bounds = bounding_box(&self.x);
         }
     }
 
@@ -271,6 +279,7 @@ impl Rope {
         let n = self.x.len();
         let (x, v, f, w) = (&mut self.x[..n], &mut self.v[..n], &self.force[..n], &self.inv_mass[..n]);
         let vc = &mut self.centred_velocity[..n];
+        let (mut lo, mut hi) = (Vector3::repeat(f64::INFINITY), Vector3::repeat(f64::NEG_INFINITY));
         if alpha == 0.0 {
             // A held node (w = 0) keeps its velocity and moves with it.
             for i in 0..n {
@@ -278,7 +287,10 @@ impl Rope {
                 v[i] += f[i] * (h * w[i]);
                 vc[i] = 0.5 * (v0 + v[i]);
                 x[i] += v[i] * dt;
+                lo = lo.inf(&x[i]);
+                hi = hi.sup(&x[i]);
             }
+            self.bounds = [lo, hi];
             self.damper_power = self.centred_damper_power();
             return 0.0;
         }
@@ -289,15 +301,18 @@ impl Rope {
             if w[i] == 0.0 {
                 vc[i] = v[i];
                 x[i] += v[i] * dt;
-                continue;
+            } else {
+                let v0 = v[i];
+                let v1 = v0 * keep + f[i] * (scale * w[i]);
+                vc[i] = 0.5 * (v0 + v1);
+                damped += alpha * self.mass[i] * vc[i].norm_squared() * h;
+                v[i] = v1;
+                x[i] += v1 * dt;
             }
-            let v0 = v[i];
-            let v1 = v0 * keep + f[i] * (scale * w[i]);
-            vc[i] = 0.5 * (v0 + v1);
-            damped += alpha * self.mass[i] * vc[i].norm_squared() * h;
-            v[i] = v1;
-            x[i] += v1 * dt;
+            lo = lo.inf(&x[i]);
+            hi = hi.sup(&x[i]);
         }
+        self.bounds = [lo, hi];
         self.damper_power = self.centred_damper_power();
         damped
     }
@@ -375,5 +390,47 @@ impl Rope {
         let w = (self.max_frequency().powi(2) + extra_stiffness * w_max).sqrt();
         let xi = self.damping_ratio;
         SAFETY_FACTOR * 2.0 / w * ((1.0 + xi * xi).sqrt() - xi)
+    }
+}
+
+/// The smallest axis-aligned box around `x`: lower and upper corner, m.
+fn bounding_box(x: &[Vector3<f64>]) -> [Vector3<f64>; 2] {
+    let lo = x.iter().fold(Vector3::repeat(f64::INFINITY), |a, p| a.inf(p));
+    let hi = x.iter().fold(Vector3::repeat(f64::NEG_INFINITY), |a, p| a.sup(p));
+    [lo, hi]
+}
+
+/// Whether the sphere (`centre`, `radius`) reaches into `bounds`.
+pub fn sphere_meets_box(centre: &Vector3<f64>, radius: f64, bounds: &[Vector3<f64>; 2]) -> bool {
+    let nearest = centre.sup(&bounds[0]).inf(&bounds[1]);
+    (centre - nearest).norm_squared() <= radius * radius
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The broad phase is exact for a box: a sphere beside a face, off an
+    /// edge (distance sqrt(2) * 0.5 from the corner line) and inside.
+    #[test]
+    fn sphere_meets_box_by_the_nearest_point() {
+        let b = [Vector3::zeros(), Vector3::new(1.0, 1.0, 1.0)];
+        assert!(!sphere_meets_box(&Vector3::new(2.0, 0.5, 0.5), 0.99, &b));
+        assert!(sphere_meets_box(&Vector3::new(2.0, 0.5, 0.5), 1.01, &b));
+        let edge = Vector3::new(1.5, 1.5, 0.5);
+        assert!(!sphere_meets_box(&edge, 0.70, &b) && sphere_meets_box(&edge, 0.71, &b));
+        assert!(sphere_meets_box(&Vector3::new(0.5, 0.5, 0.5), 0.0, &b));
+    }
+
+    /// The box the step keeps is the nodes' box after the step.
+    #[test]
+    fn step_keeps_the_bounding_box() {
+        let mut r = Rope::straight(Vector3::new(0.0, -1.0, 0.0), Vector3::new(0.0, 1.0, 0.0), 8, 1e6, 1.0, 0.0, 100.0);
+        r.ensure_scratch();
+        r.v[3] = Vector3::new(0.0, 0.0, 2.0);
+        r.internal_forces();
+        r.step(1e-3, 0.0);
+        assert_eq!(r.bounds, bounding_box(&r.x));
+        assert!(r.bounds[1].z > 0.0);
     }
 }

@@ -59,6 +59,10 @@ pub struct HookContact {
     /// The contact's elastic energy at the previous evaluation, J.
     #[serde(default)]
     pub elastic_before: f64,
+    /// Elements whose stick spring is set: with none and the head clear of
+    /// the pendant's box, [`HookContact::apply`] skips the elements.
+    #[serde(default)]
+    pub active: usize,
     /// This evaluation's contacts, for the dissipation once the rope has
     /// stepped ([`HookContact::dissipation`]).
     #[serde(skip)]
@@ -85,6 +89,7 @@ impl HookContact {
             radius,
             state: vec![TangentialState::default(); elements],
             elastic_before: 0.0,
+            active: 0,
             records: Vec::new(),
         }
     }
@@ -114,6 +119,11 @@ impl HookContact {
         });
         let mut out = HeadLoad::default();
         self.records.clear();
+        // Broad phase: every element lies inside the box of the nodes.
+        if self.active == 0 && !crate::rope::sphere_meets_box(&centre, bound + self.radius, &rope.bounds) {
+            return out;
+        }
+        let mut active = 0;
         let mut weighted = Vector3::zeros();
         let mut by_region = [0.0; HEAD_CAPSULE_COUNT];
         for e in 0..rope.elements() {
@@ -147,6 +157,7 @@ impl HookContact {
             let mass = if head.mass.is_finite() { m_cable * head.mass / (m_cable + head.mass) } else { m_cable };
             let point = ContactPoint { gap, normal, relative_velocity: v_cable - v_head, mass };
             let c = self.law.evaluate(&point, dt, &mut self.state[e]);
+            active += usize::from(self.state[e] != TangentialState::default());
             rope.force[e] += c.force * (1.0 - s);
             rope.force[e + 1] += c.force * s;
             out.force -= c.force;
@@ -157,6 +168,7 @@ impl HookContact {
             self.records.push(Record { element: e, s, force: c.force, head_velocity: v_head });
             out.elastic_energy += c.elastic_energy;
         }
+        self.active = active;
         if out.normal > 0.0 {
             out.point_head = head.rot.transpose() * (weighted / out.normal);
             out.region = (0..HEAD_CAPSULE_COUNT).max_by(|&i, &j| by_region[i].total_cmp(&by_region[j]));

@@ -60,11 +60,16 @@ pub struct TireContact {
     pub law: PenaltyContact,
     pub radius: f64,
     pub state: Vec<TangentialState>,
+    /// Nodes whose stick spring is set (all others are at rest): with none
+    /// and the wheel clear of the pendant's box, [`TireContact::apply`]
+    /// skips the nodes.
+    #[serde(default)]
+    pub active: usize,
 }
 
 impl TireContact {
     pub fn new(law: PenaltyContact, radius: f64, nodes: usize) -> Self {
-        Self { law, radius, state: vec![TangentialState::default(); nodes] }
+        Self { law, radius, state: vec![TangentialState::default(); nodes], active: 0 }
     }
 
     /// Penetration, normal (out of the wheel) and whether through the
@@ -105,6 +110,11 @@ impl TireContact {
         let mut law = self.law;
         law.normal.stiffness *= (spacing / wheel.width.max(spacing)).min(1.0);
         let reach = wheel.outer_radius.max(0.5 * wheel.width) + self.radius;
+        // Broad phase: the loop's own test is a sphere of sqrt(2) reach.
+        if self.active == 0 && !crate::rope::sphere_meets_box(&wheel.centre, 1.5 * reach, &rope.bounds) {
+            return out;
+        }
+        let mut active = 0;
         let a = wheel.rot.column(1).into_owned();
         let omega = wheel.w - a * a.dot(&wheel.w) + a * wheel.spin_rate;
         for i in 0..rope.nodes() {
@@ -125,6 +135,7 @@ impl TireContact {
             let v_tread = wheel.v + omega.cross(&(surface - wheel.centre));
             let point = ContactPoint { gap: -pen, normal, relative_velocity: rope.v[i] - v_tread, mass: rope.mass[i] };
             let c = law.evaluate(&point, dt, &mut self.state[i]);
+            active += usize::from(self.state[i] != TangentialState::default());
             rope.force[i] += c.force;
             out.force -= c.force;
             out.moment -= (surface - wheel.centre).cross(&c.force);
@@ -133,6 +144,7 @@ impl TireContact {
             out.elastic_energy += c.elastic_energy;
             out.footprint |= footprint && c.normal > 0.0 && wheel.loaded_radius < wheel.outer_radius - 1e-3;
         }
+        self.active = active;
         out
     }
 }
