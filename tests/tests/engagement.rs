@@ -133,7 +133,10 @@ fn cable_levels_agree_on_the_engagement_time() {
 
 /// Every fidelity combination shipped swaps by plugin name alone: the four
 /// hook x cable combinations of the engagement case load, wire and
-/// initialize (`tailhook check`), with the tires at either level.
+/// initialize (`tailhook check`), with all three tires at either level.
+/// Regression: the nose tire (22x6.6-10, 0.168 m wide) refused tire-fe,
+/// whose default rim (0.216 m) was the main tire's; the rim now defaults to
+/// the tire's own proportions.
 #[test]
 fn every_fidelity_combination_checks() {
     ensure_plugins();
@@ -141,11 +144,16 @@ fn every_fidelity_combination_checks() {
     for hook in ["hook-rigid", "hook-fe"] {
         for cable in ["cable-string", "cable-fe"] {
             for tire in ["tire-point", "tire-fe"] {
-                let edits: Vec<_> =
-                    [("units.hook.plugin", hook), ("units.cable.plugin", cable), ("units.tire_mlg_left.plugin", tire)]
-                        .iter()
-                        .map(|(k, v)| (key_path(k).unwrap(), toml::Value::String(v.to_string())))
-                        .collect();
+                let edits: Vec<_> = [
+                    ("units.hook.plugin", hook),
+                    ("units.cable.plugin", cable),
+                    ("units.tire_nlg.plugin", tire),
+                    ("units.tire_mlg_left.plugin", tire),
+                    ("units.tire_mlg_right.plugin", tire),
+                ]
+                .iter()
+                .map(|(k, v)| (key_path(k).unwrap(), toml::Value::String(v.to_string())))
+                .collect();
                 let s = load_with(&file, &edits).unwrap();
                 tailhook_master::check(&s, &[]).unwrap_or_else(|e| panic!("{hook} + {cable} + {tire}: {e}"));
             }

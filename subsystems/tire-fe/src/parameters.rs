@@ -22,7 +22,9 @@ use tailhook_interfaces::{IntegerRef, RealRef, UnitError, Values, VariableTable}
 pub struct TireFeParameters {
     /// Mesh geometry and counts: `radius` (m, default 0.381: 30 in [S]),
     /// `width` (m, 0.292: 11.5 in [S]), `rim_radius` (m, 0.184: 14.5 in
-    /// bead seat [S]), `rim_width` (m, 0.216: about 8.5 in between flanges
+    /// bead seat [S]; default 0 derives it as 7.25 / 15 of the radius),
+    /// `rim_width` (m, 0.216: about 8.5 in between flanges, default 0
+    /// derives it as 8.5 / 11.5 of the width
     /// [E]), `tread_thickness` (m, 0.025 at the crown: tread plus belt
     /// plies [E]), `sidewall_thickness` (m, 0.012 [E]); counts
     /// `circumferential_elements` (40), `across_elements` (10),
@@ -108,13 +110,18 @@ pub struct ParameterPorts {
     counts: [IntegerRef; 3],
 }
 
+/// Rim bead-seat radius over tire radius of the 30x11.5-14.5 (7.25 / 15 in).
+const RIM_RADIUS_RATIO: f64 = 7.25 / 15.0;
+/// Rim width over section width (8.5 / 11.5 in) [E].
+const RIM_WIDTH_RATIO: f64 = 8.5 / 11.5;
+
 /// (name, default, unit, description) of the Real parameters, in the order
 /// [`ParameterPorts::read`] takes them.
 const REALS: [(&str, f64, &str, &str); 28] = [
     ("radius", 0.381, "m", "unloaded outer tire radius R0 [S: 30 in]"),
     ("width", 0.292, "m", "tire section width W [S: 11.5 in]"),
-    ("rim_radius", 0.184, "m", "rim bead-seat radius [S: 14.5 in rim]"),
-    ("rim_width", 0.216, "m", "rim width between the flanges [E]"),
+    ("rim_radius", 0.0, "m", "rim bead-seat radius (0: 0.4833 radius, the 14.5 in rim of the 30 in tire [S])"),
+    ("rim_width", 0.0, "m", "rim width between the flanges (0: 0.7391 width, 8.5 of 11.5 in [E])"),
     ("tread_thickness", 0.025, "m", "rubber thickness at the crown [E]"),
     ("sidewall_thickness", 0.012, "m", "rubber thickness of the sidewalls [E]"),
     ("mooney_rivlin_a", 0.7e6, "Pa", "Rivlin constant A of seed eq. 11 [E]"),
@@ -176,8 +183,11 @@ impl ParameterPorts {
         };
         let radius = positive(0, "radius in m")?;
         let width = positive(1, "section width in m")?;
-        let rim_radius = positive(2, "rim radius in m")?;
-        let rim_width = positive(3, "rim width in m")?;
+        // 0 takes the 30x11.5-14.5's proportions, so that a scenario swaps
+        // tire-point (which has no rim) for tire-fe by the plugin name alone.
+        let rim_radius =
+            if x[2] == 0.0 { RIM_RADIUS_RATIO * radius } else { positive(2, "rim radius in m (0: derived)")? };
+        let rim_width = if x[3] == 0.0 { RIM_WIDTH_RATIO * width } else { positive(3, "rim width in m (0: derived)")? };
         let tread = positive(4, "thickness in m")?;
         let side = positive(5, "thickness in m")?;
         if rim_radius >= radius {
