@@ -32,11 +32,19 @@ fn list(m: &serde_json::Map<String, Value>, key: &str) -> Vec<f64> {
 /// rebound differs by their mass properties and the tip's local impact (the
 /// FE hook is 15 % heavier and its hook-point node meets the deck with its
 /// own 1.3 kg): measured 25-30 % higher for hook-fe, bound 50 %.
+///
+/// The deck-impact stress of the two levels: hook-rigid's goes through the
+/// shank's first bending mode (modal_stress.rs), hook-fe's comes from its
+/// beams. Measured rigid / FE 1.53-1.57 (the quasi-static stress, before
+/// the mode, was 2.5-2.7 times the FE level's): the rigid level keeps one
+/// mode and its heavier head load, so it stays above; bound 1.0-1.8.
 #[test]
 fn rebound_rises_with_sink_speed_for_both_levels() {
     let mut first = Vec::new();
+    let mut stress = Vec::new();
     for level in ["", "fe_"] {
         let mut heights = Vec::new();
+        let mut peaks = Vec::new();
         for sink in ["3.6", "4.0", "5.0"] {
             let m = run(&format!("hook_rebound_{level}sink_{sink}"));
             let h = list(&m, "rebound_heights_m");
@@ -52,12 +60,19 @@ fn rebound_rises_with_sink_speed_for_both_levels() {
             );
             assert!(m["max_damper_force_n"].as_f64().unwrap() > 1e3);
             assert!(m["max_von_mises_pa"].as_f64().unwrap() > 1e6);
+            peaks.push(m["max_von_mises_pa"].as_f64().unwrap());
             let region = m["max_stress_region"].as_str().unwrap();
             assert!(["head", "groove", "head-shank junction", "shank"].contains(&region), "{region}");
             heights.push(h[0]);
         }
         assert!(heights[0] < heights[1] && heights[1] < heights[2], "{level}: {heights:?}");
         first.push(heights);
+        stress.push(peaks);
+    }
+    for (rigid, fe) in stress[0].iter().zip(&stress[1]) {
+        let ratio = rigid / fe;
+        println!("deck-impact stress rigid {rigid:.3e} Pa, FE {fe:.3e} Pa: {ratio:.2}");
+        assert!((1.0..1.8).contains(&ratio), "rigid / FE deck-impact stress {ratio}");
     }
     for (fe, rigid) in first[1].iter().zip(&first[0]) {
         let ratio = fe / rigid;

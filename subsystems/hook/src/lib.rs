@@ -12,6 +12,7 @@
 //! - [`damper`]: the hold-down damper (gas spring and orifice);
 //! - [`dynamics`]: the two equations of motion and the pivot load;
 //! - [`stress`]: von Mises stress along the shank;
+//! - [`modal_stress`]: that stress through the shank's first bending mode;
 //! - [`ports`]: the variables both levels share;
 //! - [`regions`]: hook regions and stress stations;
 //! - [`phase`]: the bounce phase (rebound n up or down, deck drag);
@@ -22,6 +23,7 @@ pub mod damper;
 pub mod dynamics;
 pub mod fe;
 pub mod kinematics;
+pub mod modal_stress;
 pub mod params;
 pub mod phase;
 pub mod ports;

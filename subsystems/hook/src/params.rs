@@ -82,6 +82,15 @@ pub struct HookParams {
     pub initial_psi_rate: f64,
     /// Largest RK4 sub-step, s. Default 1e-4 (hook-rigid only).
     pub max_substep: f64,
+    /// hook-rigid: frequency of the shank's bending mode its stress goes
+    /// through ([`crate::modal_stress`]), Hz. Default 0: the pinned-free
+    /// uniform beam's first flexible mode from the section, the length and
+    /// mass / length (110 Hz for the engagement hook); negative: the
+    /// quasi-static stress, no mode.
+    pub stress_mode_frequency: f64,
+    /// hook-rigid: that mode's damping ratio, 1. Default 0.02 [E] (a
+    /// welded steel structure, 1-3 % of critical).
+    pub stress_mode_damping: f64,
     /// Head contact geometry (capsule chain, head frame), published for the
     /// cable unit; its capsules' extents along the head x axis name the
     /// hook regions the stress peak is reported in.
@@ -122,6 +131,8 @@ impl Default for HookParams {
             initial_psi: 0.0,
             initial_psi_rate: 0.0,
             max_substep: 1e-4,
+            stress_mode_frequency: 0.0,
+            stress_mode_damping: 0.02,
             head: HeadGeometry::default(),
         }
     }
@@ -230,6 +241,10 @@ impl HookParams {
             finite(name, x)?;
         }
         self.head.validate().map_err(UnitError::new)?;
+        finite("stress_mode_frequency", self.stress_mode_frequency)?;
+        if !(0.0..1.0).contains(&self.stress_mode_damping) {
+            return Err(UnitError::parameter("stress_mode_damping", self.stress_mode_damping, "0 <= zeta < 1"));
+        }
         positive("max_substep", self.max_substep, "s")
     }
 }

@@ -66,6 +66,8 @@ pub struct ParamPorts {
     initial_psi: RealRef,
     initial_psi_rate: RealRef,
     max_substep: Option<RealRef>,
+    stress_mode_frequency: Option<RealRef>,
+    stress_mode_damping: Option<RealRef>,
     pub geometry: HeadGeometryRefs,
 }
 
@@ -273,6 +275,14 @@ fn declare_params(t: &mut VariableTable, level: Level) -> ParamPorts {
             "lateral yaw rate at initialization",
         ),
         max_substep: rigid(t, "max_substep", d.max_substep, "s", "largest RK4 sub-step"),
+        stress_mode_frequency: rigid(
+            t,
+            "stress_mode_frequency",
+            d.stress_mode_frequency,
+            "Hz",
+            "shank bending mode the stress goes through (0: pinned-free first mode; < 0: quasi-static)",
+        ),
+        stress_mode_damping: rigid(t, "stress_mode_damping", d.stress_mode_damping, "1", "its damping ratio"),
         geometry: declare_head_geometry(t, &HeadGeometry::default()),
     }
 }
@@ -403,6 +413,8 @@ pub fn read_params(p: &ParamPorts, v: &Values) -> HookParams {
         initial_psi: r(p.initial_psi),
         initial_psi_rate: r(p.initial_psi_rate),
         max_substep: o(p.max_substep, d.max_substep),
+        stress_mode_frequency: o(p.stress_mode_frequency, d.stress_mode_frequency),
+        stress_mode_damping: o(p.stress_mode_damping, d.stress_mode_damping),
         head: tailhook_interfaces::contact_geometry::read_head_geometry(&p.geometry, v),
     }
 }

@@ -20,7 +20,7 @@ use nalgebra::Vector3;
 use tailhook_mechanics::section::Section;
 
 /// Stations along the shank where the stress is evaluated.
-const STATIONS: usize = 32;
+pub const STATIONS: usize = 32;
 
 /// The steel tube section (density 7850 kg/m^3: unused by the rigid hook,
 /// whose mass is a parameter).
@@ -56,24 +56,47 @@ fn section_load(p: &HookParams, e: &Evaluation, d: &Drive, s: f64) -> (Vector3<f
     (force, moment)
 }
 
+/// The section load at `s` metres from the pivot in the hook frame: axial
+/// force, the two shear forces, torsion and the two bending moments (N,
+/// N.m) along the shank, the pitch axis u1 and shank x u1.
+pub fn hook_frame_load(p: &HookParams, e: &Evaluation, d: &Drive, s: f64) -> [f64; 6] {
+    let e1 = e.frame.shank;
+    let e2 = (e.frame.u1 - e1 * e1.dot(&e.frame.u1)).normalize();
+    let e3 = e1.cross(&e2);
+    let (force, moment) = section_load(p, e, d, s);
+    [force.dot(&e1), force.dot(&e2), force.dot(&e3), moment.dot(&e1), moment.dot(&e2), moment.dot(&e3)]
+}
+
+/// Von Mises stress (Pa) at the extreme fibre of `sec` under a hook-frame
+/// section load ([`hook_frame_load`]).
+pub fn von_mises_of(sec: &Section, load: &[f64; 6]) -> f64 {
+    let bending = (load[4] * load[4] + load[5] * load[5]).sqrt();
+    let sigma = load[0].abs() / sec.area + bending * sec.cz / sec.iy;
+    let tau = load[3].abs() * sec.torsion_radius / sec.torsion_constant;
+    (sigma * sigma + 3.0 * tau * tau).sqrt()
+}
+
 /// Von Mises stress (Pa) of the shank section at `s` metres from the pivot.
 pub fn von_mises_at(p: &HookParams, sec: &Section, e: &Evaluation, d: &Drive, s: f64) -> f64 {
-    let shank = e.frame.shank;
-    let (force, moment) = section_load(p, e, d, s);
-    let axial = shank.dot(&force);
-    let torsion = shank.dot(&moment);
-    let bending = (moment - shank * torsion).norm();
-    let sigma = axial.abs() / sec.area + bending * sec.cz / sec.iy;
-    let tau = torsion.abs() * sec.torsion_radius / sec.torsion_constant;
-    (sigma * sigma + 3.0 * tau * tau).sqrt()
+    von_mises_of(sec, &hook_frame_load(p, e, d, s))
+}
+
+/// Where the peak is searched: `STATIONS` sections from the pivot, m.
+pub fn peak_stations(p: &HookParams) -> impl Iterator<Item = f64> + '_ {
+    (0..STATIONS).map(|k| p.length * k as f64 / STATIONS as f64)
 }
 
 /// Peak von Mises stress over the shank (Pa) and its distance from the pivot (m).
 pub fn peak_von_mises(p: &HookParams, sec: &Section, e: &Evaluation, d: &Drive) -> (f64, f64) {
+    peak_of(p, sec, &peak_stations(p).map(|s| hook_frame_load(p, e, d, s)).collect::<Vec<_>>())
+}
+
+/// Peak von Mises stress (Pa) and its station (m) from the loads at
+/// [`peak_stations`].
+pub fn peak_of(p: &HookParams, sec: &Section, loads: &[[f64; 6]]) -> (f64, f64) {
     let mut best = (0.0, 0.0);
-    for k in 0..STATIONS {
-        let s = p.length * k as f64 / STATIONS as f64;
-        let vm = von_mises_at(p, sec, e, d, s);
+    for (s, load) in peak_stations(p).zip(loads) {
+        let vm = von_mises_of(sec, load);
         if vm > best.0 {
             best = (vm, s);
         }

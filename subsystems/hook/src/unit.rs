@@ -20,7 +20,8 @@ use crate::dynamics::{Drive, Evaluation, Joints, contact_law, evaluate};
 use crate::params::HookParams;
 use crate::ports::{HookPorts, Level, read_params};
 use crate::regions::{region_at, region_code, station_fraction};
-use crate::stress::{peak_von_mises, section, von_mises_at};
+use crate::modal_stress::{ModalFilter, pinned_free_frequency};
+use crate::stress::{hook_frame_load, peak_of, peak_stations, section, von_mises_of};
 use nalgebra::{Quaternion, UnitQuaternion, Vector3};
 use serde::{Deserialize, Serialize};
 use tailhook_interfaces::{RealRef, StepIo, Unit, UnitError, UnitInfo, Values, VariableTable};
@@ -38,6 +39,33 @@ pub struct HookRigid {
     peak_stress: f64,
     peak_location: f64,
     phase: crate::phase::PhaseTracker,
+    /// The section loads through the shank's bending mode (None: the
+    /// quasi-static stress), at [`peak_stations`] then the 16 stations of
+    /// `von_mises_along`, six components each.
+    modal: Option<ModalFilter>,
+}
+
+/// Stations the stress is reported at: the peak search's, then the 16 of
+/// `von_mises_along`, m from the pivot.
+fn stress_stations(p: &HookParams) -> impl Iterator<Item = f64> + '_ {
+    peak_stations(p).chain((0..crate::regions::STRESS_STATIONS).map(|k| station_fraction(k) * p.length))
+}
+
+/// The quasi-static section loads at [`stress_stations`], flattened.
+fn quasi_static_loads(p: &HookParams, e: &Evaluation, d: &Drive) -> Vec<f64> {
+    stress_stations(p).flat_map(|s| hook_frame_load(p, e, d, s)).collect()
+}
+
+/// The circular frequency of the stress mode, rad/s (None: quasi-static).
+fn stress_mode_omega(p: &HookParams) -> Option<f64> {
+    if p.stress_mode_frequency < 0.0 {
+        return None;
+    }
+    if p.stress_mode_frequency > 0.0 {
+        return Some(2.0 * std::f64::consts::PI * p.stress_mode_frequency);
+    }
+    let sec = section(p);
+    Some(pinned_free_frequency(p.length, p.youngs_modulus * sec.iy, p.mass / p.length))
 }
 
 pub(crate) fn read_drive(
@@ -99,6 +127,10 @@ impl HookRigid {
     }
 
     fn write_outputs(&mut self, ports: &HookPorts, values: &mut Values, e: &Evaluation, d: &Drive) {
+        let loads: Vec<[f64; 6]> = match &self.modal {
+            Some(m) => m.value.chunks_exact(6).map(|c| std::array::from_fn(|i| c[i])).collect(),
+            None => quasi_static_loads(&self.params, e, d).chunks_exact(6).map(|c| std::array::from_fn(|i| c[i])).collect(),
+        };
         let p = &self.params;
         let o = &ports.outputs;
         let [theta, theta_rate, psi, psi_rate] = self.joints;
@@ -131,7 +163,8 @@ impl HookRigid {
         values.set_real(o.total_energy, kinetic + potential + gas + e.contact.elastic_energy + e.joint_spring_energy);
         values.set_real(o.energy_dissipated, self.dissipated);
         let sec = section(p);
-        let (vm, at) = peak_von_mises(p, &sec, e, d);
+        let peaks = crate::stress::STATIONS;
+        let (vm, at) = peak_of(p, &sec, &loads[..peaks]);
         if vm > self.peak_stress {
             self.peak_stress = vm;
             self.peak_location = at;
@@ -142,8 +175,8 @@ impl HookRigid {
         let region = |at: f64, vm: f64| if vm > 0.0 { region_code(region_at(&p.head, p.length - at)) } else { 0.0 };
         values.set_real(o.max_von_mises_region, region(at, vm));
         values.set_real(o.max_von_mises_so_far_region, region(self.peak_location, self.peak_stress));
-        for (k, r) in o.von_mises_along.iter().enumerate() {
-            values.set_real(*r, von_mises_at(p, &sec, e, d, station_fraction(k) * p.length));
+        for (r, load) in o.von_mises_along.iter().zip(&loads[peaks..]) {
+            values.set_real(*r, von_mises_of(&sec, load));
         }
         values.set_real(o.strain_energy, 0.0);
         values.set_real(o.deck_travel, e.tip.x - p.deck_velocity[0] * d.t);
@@ -195,11 +228,14 @@ impl Unit for HookRigid {
             peak_stress: 0.0,
             peak_location: 0.0,
             phase: Default::default(),
+            modal: None,
         };
         let d = read_drive(ports, start_time, |r| values.real(r), |_| 0.0);
         check_drive(&d, "at initialization")?;
         let mut scratch = unit.tangential;
         let e = evaluate(&unit.params, &unit.law, &unit.joints, &d, &mut scratch, 0.0);
+        unit.modal = stress_mode_omega(&unit.params)
+            .map(|w| ModalFilter::new(w, unit.params.stress_mode_damping, &quasi_static_loads(&unit.params, &e, &d)));
         unit.write_outputs(ports, values, &e, &d);
         Ok(unit)
     }
@@ -234,6 +270,9 @@ impl Unit for HookRigid {
             last = Some((e, d1));
         }
         let (e, d) = last.expect("at least one sub-step");
+        if let Some(m) = &mut self.modal {
+            m.advance(&quasi_static_loads(&self.params, &e, &d), io.h);
+        }
         self.write_outputs(ports, io.values, &e, &d);
         Ok(())
     }
