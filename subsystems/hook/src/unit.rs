@@ -17,10 +17,10 @@
 //! advanced on a scratch copy, and committed once per sub-step at its end.
 
 use crate::dynamics::{Drive, Evaluation, Joints, contact_law, evaluate};
+use crate::modal_stress::{ModalFilter, pinned_free_frequency};
 use crate::params::HookParams;
 use crate::ports::{HookPorts, Level, read_params};
 use crate::regions::{region_at, region_code, station_fraction};
-use crate::modal_stress::{ModalFilter, pinned_free_frequency};
 use crate::stress::{hook_frame_load, peak_of, peak_stations, section, von_mises_of};
 use nalgebra::{Quaternion, UnitQuaternion, Vector3};
 use serde::{Deserialize, Serialize};
@@ -129,7 +129,9 @@ impl HookRigid {
     fn write_outputs(&mut self, ports: &HookPorts, values: &mut Values, e: &Evaluation, d: &Drive) {
         let loads: Vec<[f64; 6]> = match &self.modal {
             Some(m) => m.value.chunks_exact(6).map(|c| std::array::from_fn(|i| c[i])).collect(),
-            None => quasi_static_loads(&self.params, e, d).chunks_exact(6).map(|c| std::array::from_fn(|i| c[i])).collect(),
+            None => {
+                quasi_static_loads(&self.params, e, d).chunks_exact(6).map(|c| std::array::from_fn(|i| c[i])).collect()
+            }
         };
         let p = &self.params;
         let o = &ports.outputs;
