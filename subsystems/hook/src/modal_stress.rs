@@ -60,17 +60,18 @@ impl ModalFilter {
         let wd = w * (1.0 - z * z).sqrt();
         let decay = (-z * w * h).exp();
         let (c, s) = ((wd * h).cos(), (wd * h).sin());
-        for i in 0..q1.len() {
-            let slope = (q1[i] - self.input[i]) / h;
+        let states = self.value.iter_mut().zip(self.rate.iter_mut()).zip(self.input.iter_mut());
+        for (((y, yd), q0), &q) in states.zip(q1) {
+            let slope = (q - *q0) / h;
             // Particular solution A + slope t with A = q0 - 2 zeta slope / omega;
             // the rest is a free damped oscillation from (z0, z0').
-            let a = self.input[i] - 2.0 * z * slope / w;
-            let (z0, zd0) = (self.value[i] - a, self.rate[i] - slope);
+            let a = *q0 - 2.0 * z * slope / w;
+            let (z0, zd0) = (*y - a, *yd - slope);
             let zh = decay * (z0 * c + (zd0 + z * w * z0) / wd * s);
             let zdh = decay * (zd0 * c - (z * w * zd0 + w * w * z0) / wd * s);
-            self.value[i] = a + slope * h + zh;
-            self.rate[i] = slope + zdh;
-            self.input[i] = q1[i];
+            *y = a + slope * h + zh;
+            *yd = slope + zdh;
+            *q0 = q;
         }
     }
 }
