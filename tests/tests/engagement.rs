@@ -160,3 +160,37 @@ fn every_fidelity_combination_checks() {
         }
     }
 }
+
+/// Every fidelity combination runs through the engagement and its first
+/// impact (0.095 s: contact at 77 ms plus the 11.9 ms window) and they
+/// agree: engagement time within 0.5 ms (measured 77.1-77.4 ms: hook-fe's
+/// straight centreline puts its head a fraction further aft) and the
+/// first-impact force within 50 % of the base case's 62 kN: seven of the
+/// eight measure 58-62 kN, hook-fe + cable-string + tire-fe 84 kN (the
+/// hook-cable force rattles between macro steps, and a spike inside the
+/// 11.9 ms window moves its mean).
+#[test]
+fn every_fidelity_combination_runs_through_the_first_impact() {
+    let short = ("master.stop_time", toml::Value::Float(0.095));
+    let base = run(std::slice::from_ref(&short));
+    let (t0, f0) = (num(&base, "engagement_time_s"), num(&base, "engagement_force_n"));
+    for hook in ["hook-rigid", "hook-fe"] {
+        for cable in ["cable-string", "cable-fe"] {
+            for tire in ["tire-point", "tire-fe"] {
+                let plugin = |v: &str| toml::Value::String(v.into());
+                let s = run(&[
+                    short.clone(),
+                    ("units.hook.plugin", plugin(hook)),
+                    ("units.cable.plugin", plugin(cable)),
+                    ("units.tire_nlg.plugin", plugin(tire)),
+                    ("units.tire_mlg_left.plugin", plugin(tire)),
+                    ("units.tire_mlg_right.plugin", plugin(tire)),
+                ]);
+                let (t, f) = (num(&s, "engagement_time_s"), num(&s, "engagement_force_n"));
+                println!("{hook} + {cable} + {tire}: engaged at {t} s, first impact {f} N");
+                assert!((t - t0).abs() <= 5e-4, "{hook} + {cable} + {tire}: {t} s vs {t0} s");
+                assert!((f / f0 - 1.0).abs() < 0.5, "{hook} + {cable} + {tire}: {f} N vs {f0} N");
+            }
+        }
+    }
+}
