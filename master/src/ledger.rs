@@ -68,9 +68,11 @@ impl Ledger {
     }
 
     /// The ledger table for summary.json: per unit every category's change,
-    /// its port work and residual; totals; and the residual relative to
-    /// `scale_j` (the system's initial kinetic energy plus the external
-    /// work, the energy the run has to account for).
+    /// its port work and residual; totals; and `closure`, the units'
+    /// summed residual and the coupling's error (both in magnitude, so an
+    /// upper bound of the system's imbalance) over `scale_j`, the units'
+    /// initial kinetic energy plus the external work: the energy the run
+    /// has to account for.
     pub fn to_json(&self, sys: &System, audit: &EnergyAudit) -> Value {
         let port = audit.port_work_by_unit(sys.units.len());
         let mut per = Map::new();
