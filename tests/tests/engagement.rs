@@ -194,3 +194,19 @@ fn every_fidelity_combination_runs_through_the_first_impact() {
         }
     }
 }
+
+/// The graded pendant the scenario uses (0.05 m within 4 m of the
+/// centreline, 0.1 m beyond) against the 0.05 m pendant throughout, the
+/// whole arrest: runout, mean deceleration, first-impact force, engine
+/// energy and peak pendant tension within 1 % (measured at most 0.4 %: the
+/// coarse parts carry tension waves and straight legs only).
+#[test]
+fn graded_pendant_agrees_with_the_uniform_one() {
+    let graded = run(&[]);
+    let uniform = run(&[("units.cable.parameters.coarse_element_length", toml::Value::Float(0.0))]);
+    for k in ["runout_m", "mean_decel_g", "engagement_force_n", "energy_absorbed_engine_j", "peak_cable_tension_n"] {
+        let (g, u) = (num(&graded, k), num(&uniform, k));
+        println!("{k}: graded {g}, uniform {u}");
+        assert!((g / u - 1.0).abs() < 0.01, "{k}: graded {g} vs uniform {u}");
+    }
+}

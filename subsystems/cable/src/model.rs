@@ -100,6 +100,8 @@ pub struct Pendant {
     contact_elastic: f64,
     /// The largest contact stiffness on one node, N/m (stable step).
     contact_stiffness: f64,
+    /// The finest node spacing at rest, m.
+    spacing: f64,
 }
 
 impl Pendant {
@@ -130,7 +132,7 @@ impl Pendant {
                 ));
             }
         }
-        let elements = ((2.0 * half / p.element_length).round() as usize).max(2);
+        let stations = stations(half, p.element_length, p.coarse_element_length, p.fine_half_width);
         // Start on the saddles' level between the outer supports and on
         // straight lines down to the sheaves, rest lengths at the pretension.
         let ei = if with_bending { p.bending_stiffness } else { 0.0 };
@@ -147,12 +149,7 @@ impl Pendant {
                 p.support_height
             }
         };
-        let points = (0..=elements)
-            .map(|i| {
-                let y = -half + 2.0 * half * i as f64 / elements as f64;
-                Vector3::new(0.0, y, z_at(y))
-            })
-            .collect();
+        let points = stations.iter().map(|&y| Vector3::new(0.0, y, z_at(y))).collect();
         let mut rope = Rope::through(points, p.axial_stiffness, p.mass_per_length, ei, p.pretension);
         rope.set_damping_ratio(p.axial_damping);
         rope.set_gravity(p.gravity);
@@ -177,6 +174,7 @@ impl Pendant {
             ledger: Ledger::default(),
             contact_elastic: 0.0,
             contact_stiffness: 0.0,
+            spacing: stations.windows(2).map(|w| w[1] - w[0]).fold(f64::INFINITY, f64::min),
         };
         unit.contact_stiffness = [
             unit.deck.law.max_stiffness(radius),
@@ -227,9 +225,10 @@ impl Pendant {
         dt
     }
 
-    /// Node spacing at rest, m.
+    /// The finest node spacing at rest, m (the elements the hook and the
+    /// tires meet).
     pub fn spacing(&self) -> f64 {
-        2.0 * self.gear_params.half_span / self.rope.elements() as f64
+        self.spacing
     }
 
     /// One sub-step of `dt` from the current state: loads at t_n from the
@@ -316,4 +315,23 @@ impl Pendant {
         let work_in = l.work_head + l.work_tires.iter().sum::<f64>();
         work_in - (self.stored().total() - l.stored0) - self.dissipated() - l.work_gear
     }
+}
+
+/// Node stations along y from -`half` to `half`, m: elements of about
+/// `fine` in |y| < `fine_half_width` and of about `coarse` outside it (0:
+/// `fine` everywhere), each part divided evenly.
+pub fn stations(half: f64, fine: f64, coarse: f64, fine_half_width: f64) -> Vec<f64> {
+    let even = |a: f64, b: f64, target: f64| {
+        let n = ((b - a) / target).round().max(1.0) as usize;
+        (0..n).map(move |i| a + (b - a) * i as f64 / n as f64)
+    };
+    let w = fine_half_width.min(half);
+    if coarse == 0.0 || w >= half {
+        let mut y: Vec<f64> = even(-half, half, fine).collect();
+        y.push(half);
+        return y;
+    }
+    let mut y: Vec<f64> = even(-half, -w, coarse).chain(even(-w, w, fine)).chain(even(w, half, coarse)).collect();
+    y.push(half);
+    y
 }

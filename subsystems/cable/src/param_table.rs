@@ -28,6 +28,13 @@ pub fn cable_fields() -> Vec<Field<CableParams>> {
     vec![
         field!("sheave_height", "m", "cable centre height at the deck sheaves", sheave_height),
         field!("element_length", "m", "target element length", element_length),
+        field!(
+            "coarse_element_length",
+            "m",
+            "element length outside the fine middle (0: uniform)",
+            coarse_element_length
+        ),
+        field!("fine_half_width", "m", "half-width of the fine middle", fine_half_width),
         field!("axial_stiffness", "N", "pendant axial stiffness EA", axial_stiffness),
         field!("mass_per_length", "kg/m", "pendant mass per metre", mass_per_length),
         field!("diameter", "m", "pendant rope diameter", diameter),

@@ -56,6 +56,16 @@ pub struct CableParams {
     /// Target element length, m. Default 0.05 [S] (a commercial
     /// arresting-gear code uses at most 2 in, reference-parameters.md).
     pub element_length: f64,
+    /// Element length outside the fine middle, m. Default 0: the whole
+    /// pendant at `element_length`. The pendant's ends carry tension waves
+    /// and the V's legs, which 0.2 m elements resolve (the longitudinal wave
+    /// speed is within 0.12 % there, cable tests), while the hook's wrap and
+    /// the tires need the fine ones; the step is the fine elements' either
+    /// way, so the cost falls with the element count.
+    pub coarse_element_length: f64,
+    /// Half-width of the fine middle, |y| below it, m. Default 4.0 [E]: the
+    /// inner supports (3.6 m) and the main wheels' tracks inside it.
+    pub fine_half_width: f64,
     /// Axial stiffness EA, N. Default 40e6 [S/E] (36-45 MN).
     pub axial_stiffness: f64,
     /// Mass per metre, kg/m. Default 4.4 [S] (4.2-4.7).
@@ -126,6 +136,8 @@ impl Default for CableParams {
         Self {
             sheave_height: 0.0175,
             element_length: 0.05,
+            coarse_element_length: 0.0,
+            fine_half_width: 4.0,
             axial_stiffness: 40e6,
             mass_per_length: 4.4,
             diameter: 0.0349,
@@ -165,6 +177,14 @@ impl CableParams {
     /// [`crate::model::Pendant::new`]).
     pub fn validate(&self) -> Result<(), UnitError> {
         positive("element_length", self.element_length, "a positive length in m")?;
+        if !(self.coarse_element_length == 0.0 || self.coarse_element_length >= self.element_length) {
+            return Err(UnitError::parameter(
+                "coarse_element_length",
+                self.coarse_element_length,
+                "0 (uniform) or at least element_length (m)",
+            ));
+        }
+        positive("fine_half_width", self.fine_half_width, "a positive half-width in m")?;
         positive("axial_stiffness", self.axial_stiffness, "EA > 0 in N")?;
         positive("mass_per_length", self.mass_per_length, "a positive mass per metre in kg/m")?;
         positive("diameter", self.diameter, "a positive rope diameter in m")?;

@@ -61,9 +61,15 @@ pub struct Rope {
     pub base_load: Vec<Vector3<f64>>,
     /// Axial stiffness EA, N.
     pub ea: f64,
-    /// Bending spring constant EI / L^3 at the nominal rest length L, N/m
-    /// (0: no bending, the `cable-string` level).
-    pub bending: f64,
+    /// Bending stiffness EI, N.m2 (0: no bending, the `cable-string` level).
+    pub ei: f64,
+    /// Per node i, from the rest lengths l_(i-1), l_i at construction:
+    /// (1 / l_(i-1), 1 / l_i, EI / L_i) with L_i their mean. The bending
+    /// energy at i is EI / (2 L_i) |d_i|^2 with d_i = (x_(i+1) - x_i) / l_i -
+    /// (x_i - x_(i-1)) / l_(i-1), the change of the stretched tangent (the
+    /// curvature times L_i): on a uniform chain EI / (2 L^3) |x_(i-1) - 2 x_i
+    /// + x_(i+1)|^2, and zero on a straight chain of unequal elements too.
+    pub bend: Vec<[f64; 3]>,
     /// Axial damping ratio xi_a of each element's own mode, 1 (0: none).
     pub damping_ratio: f64,
     /// Element dampers c_e = 2 xi_a sqrt(k_e m_r), N.s/m (k_e = EA / L_e,
@@ -136,13 +142,18 @@ impl Rope {
         let mut inv_mass: Vec<f64> = mass.iter().map(|m| 1.0 / m).collect();
         inv_mass[0] = 0.0;
         inv_mass[n - 1] = 0.0;
-        let nominal = rest.iter().sum::<f64>() / rest.len() as f64;
+        let mut bend = vec![[0.0; 3]; n];
+        for i in 1..n - 1 {
+            let (l, r) = (rest[i - 1], rest[i]);
+            bend[i] = [1.0 / l, 1.0 / r, ei / (0.5 * (l + r))];
+        }
         Self {
             v: vec![Vector3::zeros(); n],
             mass,
             inv_mass,
             ea,
-            bending: ei / nominal.powi(3),
+            ei,
+            bend,
             bend_range: (1, n - 1),
             force: vec![Vector3::zeros(); n],
             tension: vec![0.0; rest.len()],
@@ -258,14 +269,14 @@ impl Rope {
             carry = -fe;
         }
         f[ne] = base[ne] + carry;
-        if self.bending > 0.0 {
-            let k = self.bending;
+        if self.ei > 0.0 {
             let (lo, hi) = self.bend_range;
             for i in lo..hi {
-                let b = (x[i - 1] + x[i + 1] - x[i] * 2.0) * k;
-                f[i - 1] -= b;
-                f[i] += b * 2.0;
-                f[i + 1] -= b;
+                let [al, ar, k] = self.bend[i];
+                let b = ((x[i + 1] - x[i]) * ar - (x[i] - x[i - 1]) * al) * k;
+                f[i - 1] -= b * al;
+                f[i] += b * (al + ar);
+                f[i + 1] -= b * ar;
             }
         }
     }
@@ -350,8 +361,17 @@ impl Rope {
 
     /// Bending strain energy, J.
     pub fn bending_energy(&self) -> f64 {
+        if self.ei == 0.0 {
+            return 0.0;
+        }
         let (lo, hi) = self.bend_range;
-        (lo..hi).map(|i| 0.5 * self.bending * (self.x[i - 1] + self.x[i + 1] - self.x[i] * 2.0).norm_squared()).sum()
+        let x = &self.x;
+        (lo..hi)
+            .map(|i| {
+                let [al, ar, k] = self.bend[i];
+                0.5 * k * ((x[i + 1] - x[i]) * ar - (x[i] - x[i - 1]) * al).norm_squared()
+            })
+            .sum()
     }
 
     /// Gravitational potential energy m g z of the free nodes, J.
@@ -367,17 +387,26 @@ impl Rope {
 
     /// Highest circular frequency bound of the chain alone (Gershgorin over
     /// the lumped stiffness): per node, 2 (k_left + k_right) / m from the
-    /// axial springs plus 16 EI / (L^3 m) from the bending stencil
-    /// (coefficients 1, -2, 1 convolved: row sum 16), rad/s.
+    /// axial springs plus 16 EI / (l^3 m) from the bending stencil
+    /// (coefficients 1, -2, 1 convolved: row sum 16), l the shortest
+    /// element at the node (exact for a uniform chain, an upper bound on a
+    /// graded one), rad/s.
     pub fn max_frequency(&self) -> f64 {
         let mut w2 = 0.0f64;
+        let (lo, hi) = self.bend_range;
         for i in 0..self.x.len() {
             if self.inv_mass[i] == 0.0 {
                 continue;
             }
             let k_left = if i > 0 { self.ea / self.rest[i - 1] } else { 0.0 };
             let k_right = if i < self.rest.len() { self.ea / self.rest[i] } else { 0.0 };
-            let w = (2.0 * (k_left + k_right) + 16.0 * self.bending) * self.inv_mass[i];
+            let bending = if self.ei > 0.0 && (lo..hi).contains(&i) {
+                let [al, ar, _] = self.bend[i];
+                16.0 * self.ei * al.max(ar).powi(3)
+            } else {
+                0.0
+            };
+            let w = (2.0 * (k_left + k_right) + bending) * self.inv_mass[i];
             w2 = w2.max(w);
         }
         w2.sqrt()
@@ -420,6 +449,40 @@ mod tests {
         let edge = Vector3::new(1.5, 1.5, 0.5);
         assert!(!sphere_meets_box(&edge, 0.70, &b) && sphere_meets_box(&edge, 0.71, &b));
         assert!(sphere_meets_box(&Vector3::new(0.5, 0.5, 0.5), 0.0, &b));
+    }
+
+    /// A chain of 0.05 m elements between 0.2 m ones, pretensioned (so the
+    /// nodes' spacing is not the rest lengths'): straight, its bending
+    /// forces vanish (to round-off) and its bending energy is 0; laid on a
+    /// circle of radius R it stores EI / (2 R^2) per metre of arc, the
+    /// closed form of a bent beam (within 0.5 %: the chords' sagitta).
+    #[test]
+    fn graded_chain_bends_like_a_beam() {
+        let ei = 500.0;
+        let ys = crate::model::stations(3.0, 0.05, 0.2, 1.0);
+        let steps: Vec<f64> = ys.windows(2).map(|w| w[1] - w[0]).collect();
+        assert!(ys[0] == -3.0 && *ys.last().unwrap() == 3.0 && ys.len() == 1 + 40 + 2 * 10);
+        assert!(steps.iter().all(|d| (d - 0.05).abs() < 1e-12 || (d - 0.2).abs() < 1e-12));
+        let straight: Vec<_> = ys.iter().map(|&y| Vector3::new(0.0, y, 0.1)).collect();
+        let mut r = Rope::through(straight, 40e6, 4.4, ei, 5e3);
+        r.ensure_scratch();
+        r.internal_forces();
+        let largest = r.force.iter().skip(1).take(r.nodes() - 2).map(|f| f.norm()).fold(0.0, f64::max);
+        assert!(largest < 1e-9, "bending force on a straight graded chain {largest} N");
+        assert_eq!(r.bending_energy(), 0.0);
+        let radius = 4.0;
+        let arc: Vec<_> = ys
+            .iter()
+            .map(|&y| Vector3::new(radius * (1.0 - (y / radius).cos()), radius * (y / radius).sin(), 0.0))
+            .collect();
+        let r = Rope::through(arc, 40e6, 4.4, ei, 0.0);
+        // Nodes 1..n-1 carry a bending spring: the arc between nodes 1 and
+        // n-2 plus half an element beyond each.
+        let (lo, hi) = r.bend_range;
+        let length: f64 = (lo..hi).map(|i| 0.5 * (r.rest[i - 1] + r.rest[i])).sum();
+        let exact = ei / (2.0 * radius * radius) * length;
+        let e = r.bending_energy();
+        assert!((e / exact - 1.0).abs() < 5e-3, "{e} J vs {exact} J");
     }
 
     /// The box the step keeps is the nodes' box after the step.
