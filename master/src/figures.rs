@@ -135,18 +135,28 @@ fn time_series(rec: &Recording, p: &PlotSpec, suffix: Option<&str>) -> Result<Ve
         .collect()
 }
 
-/// A profile plot: each y array at each requested instant.
-fn profile_series(rec: &Recording, p: &PlotSpec, summary: &Value) -> Result<Vec<Series>, String> {
+/// The instants a profile plot draws, s: `at`, or with `at_metric` the
+/// metric's time plus each of `at` (none: the metric's time).
+fn profile_times(p: &PlotSpec, summary: &Value) -> Result<Vec<f64>, String> {
     let mut times = p.at.clone();
     if let Some(m) = &p.at_metric {
-        let t = summary["metrics"][m]
-            .as_f64()
-            .ok_or_else(|| format!("plot \"{}\": at_metric \"{m}\" is not a number in summary.json", p.name))?;
-        times.push(t);
+        let t = summary["metrics"][m].as_f64().ok_or_else(|| {
+            format!("plot \"{}\" skipped: at_metric \"{m}\" has no value in summary.json (no such event)", p.name)
+        })?;
+        if times.is_empty() {
+            times.push(0.0);
+        }
+        times.iter_mut().for_each(|dt| *dt += t);
     }
     if times.is_empty() {
         return Err(format!("plot \"{}\": a profile needs `at` times or an `at_metric`", p.name));
     }
+    Ok(times)
+}
+
+/// A profile plot: each y array at each requested instant.
+fn profile_series(rec: &Recording, p: &PlotSpec, summary: &Value) -> Result<Vec<Series>, String> {
+    let times = profile_times(p, summary)?;
     let mut out = Vec::new();
     for s in &p.y {
         for &t in &times {
@@ -190,4 +200,30 @@ pub fn render_overlays(
         written.push(path);
     }
     Ok(written)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn spec(text: &str) -> PlotSpec {
+        toml::from_str(text).unwrap()
+    }
+
+    /// `at` alone is absolute; with `at_metric` it is offsets from the
+    /// metric's time (none: that time); a metric without a value skips the
+    /// plot, naming it.
+    #[test]
+    fn profile_times_are_offsets_from_the_metric() {
+        let summary = serde_json::json!({"metrics": {"t_hit_s": 0.5}});
+        let base = "name = \"p\"\nkind = \"profile\"\ny = [\"u.a\"]\n";
+        assert_eq!(profile_times(&spec(&format!("{base}at = [0.1, 0.2]")), &summary).unwrap(), [0.1, 0.2]);
+        let offsets = spec(&format!("{base}at = [0.0, 0.1]\nat_metric = \"t_hit_s\""));
+        assert_eq!(profile_times(&offsets, &summary).unwrap(), [0.5, 0.6]);
+        let alone = spec(&format!("{base}at_metric = \"t_hit_s\""));
+        assert_eq!(profile_times(&alone, &summary).unwrap(), [0.5]);
+        let missing = spec(&format!("{base}at_metric = \"t_miss_s\""));
+        let e = profile_times(&missing, &summary).unwrap_err();
+        assert!(e.contains("\"p\" skipped") && e.contains("t_miss_s"), "{e}");
+    }
 }

@@ -118,3 +118,32 @@ fn bad_sweeps_and_merges_are_refused_by_name() {
     assert_eq!(o.status.code(), Some(2));
     assert!(e.contains("unknown.toml") && e.contains("expnad"), "{e}");
 }
+
+/// A scenario that keeps an energy ledger adds its closure to the table:
+/// two short landings (0.3 s, wings level and rolled 3 deg) whose units
+/// close their books to well under 1e-3 (landing ledger test: 2e-6).
+#[test]
+fn the_ledger_closure_is_a_column() {
+    let d = tempfile::tempdir().unwrap();
+    let scenario = workspace_root().join("scenarios/paper/landing_roll_0.toml");
+    let file = d.path().join("ledger.toml");
+    std::fs::write(
+        &file,
+        format!(
+            "scenario = \"{}\"\n[parameters]\n\"master.stop_time\" = [0.3]\n\"units.uav.parameters.roll\" = [0.0, 0.0524]\n",
+            scenario.display()
+        ),
+    )
+    .unwrap();
+    let out = d.path().join("out");
+    let o = sweep(&[file.to_str().unwrap(), "--out", out.to_str().unwrap(), "--jobs", "2"]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let table = std::fs::read_to_string(out.join("results.csv")).unwrap();
+    let lines: Vec<&str> = table.lines().collect();
+    let header: Vec<&str> = lines[0].split(',').collect();
+    let col = header.iter().position(|h| *h == "energy_ledger_closure").expect("closure column");
+    for row in &lines[1..] {
+        let closure: f64 = row.split(',').nth(col).unwrap().parse().unwrap();
+        assert!((0.0..1e-3).contains(&closure), "{row}");
+    }
+}

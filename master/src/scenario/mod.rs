@@ -124,7 +124,8 @@ pub struct PlotSpec {
     /// `profile`: times, s (the nearest recorded instant is drawn).
     #[serde(default)]
     pub at: Vec<f64>,
-    /// `profile`: a summary.json metric whose value is a time, s, added to `at`.
+    /// `profile`: a summary.json metric whose value is a time, s; `at` are
+    /// then offsets from it (none: the metric's time itself).
     #[serde(default)]
     pub at_metric: Option<String>,
     #[serde(default)]

@@ -50,6 +50,9 @@ pub fn run_sweep(sweep: &Sweep, opts: &SweepOptions) -> Result<SweepReport, Stri
     let probe = load_with(&sweep.scenario, &sweep.edits(first)).map_err(|e| e.to_string())?;
     let mut metrics: Vec<String> = probe.spec.metrics.iter().map(|m| m.name.clone()).collect();
     metrics.push("coupling_energy_error_j".into());
+    if !probe.spec.ledger.is_empty() {
+        metrics.push("energy_ledger_closure".into());
+    }
     let selected: Vec<&RunSpec> =
         sweep.runs.iter().filter(|r| opts.shard.is_none_or(|s| s.contains(r.index))).collect();
     std::fs::create_dir_all(&opts.out_dir).map_err(|e| format!("{}: {e}", opts.out_dir.display()))?;
@@ -117,7 +120,11 @@ fn one_run(sweep: &Sweep, r: &RunSpec, metrics: &[String], out: &Path, verbosity
             }
             let s = &outcome.summary;
             for (cell, name) in row.cells.iter_mut().zip(metrics) {
-                let v = s["metrics"].get(name).or_else(|| s.get(name)).filter(|v| !v.is_null());
+                let v = s["metrics"]
+                    .get(name)
+                    .or_else(|| s.get(name))
+                    .or_else(|| name.strip_prefix("energy_ledger_").and_then(|k| s["energy_ledger"].get(k)))
+                    .filter(|v| !v.is_null());
                 if let Some(v) = v {
                     *cell = json_cell(v);
                 }
