@@ -105,6 +105,10 @@ pub struct Model {
     pub inflated_radius: f64,
     pub eval: Evaluation,
     contact_on: bool,
+    /// The arresting cable's load on the tire for the coming sub-steps:
+    /// forces on tread nodes ([`Model::place_cable_load`]).
+    #[serde(default)]
+    pub cable_load: Vec<(usize, Vector3<f64>)>,
 }
 
 fn error(message: String) -> UnitError {
@@ -157,6 +161,7 @@ impl Model {
             inflated_radius: p.mesh.radius,
             eval: Evaluation::default(),
             contact_on: false,
+            cable_load: Vec::new(),
             mesh,
             p,
         };
@@ -305,6 +310,9 @@ impl Model {
                 }
             }
         }
+        for &(a, force) in &self.cable_load {
+            f[a] += force;
+        }
         self.dissipated += parts.iter().sum::<f64>();
         for (total, part) in self.dissipated_parts.iter_mut().zip(parts) {
             *total += part;
@@ -319,6 +327,73 @@ impl Model {
         }
         self.eval = e;
         Ok(())
+    }
+
+    /// Puts the cable's load on the wheel (force `f`, moment `m` about the
+    /// wheel centre, N and N.m) on the tread, as the pendant lies: across
+    /// the tread's width, on the ring of tread nodes nearest where the
+    /// force's line of action enters the tire (the cable presses from
+    /// outside) and the ring beside it, shared between the two by their
+    /// distances to the line (so the load moves smoothly as the wheel turns)
+    /// and over each ring's crown by the nodes' areas. The tread, carcass and gas
+    /// carry it to the rim as they carry the deck's load. Returns the moment
+    /// those forces do not make about the centre, for the rim. No force:
+    /// nothing on the tread, all of `m` to the rim.
+    pub fn place_cable_load(&mut self, k: &Kinematics, f: Vector3<f64>, m: Vector3<f64>) -> Vector3<f64> {
+        self.cable_load.clear();
+        let f2 = f.norm_squared();
+        if f2 < 1e-12 {
+            return m;
+        }
+        let dir = f / f2.sqrt();
+        let through = k.r + f.cross(&m) / f2;
+        let distance = |a: usize| {
+            let r = self.x[a] - through;
+            let along = r.dot(&dir);
+            ((r.norm_squared() - along * along).max(0.0).sqrt(), along)
+        };
+        let tread = &self.mesh.tread;
+        let pick = |entering_only: bool| {
+            (0..tread.len())
+                .filter(|&t| !entering_only || distance(tread[t].0).1 <= 0.0)
+                .min_by(|&a, &b| distance(tread[a].0).0.total_cmp(&distance(tread[b].0).0))
+        };
+        let t = pick(true).or_else(|| pick(false)).expect("a tire has tread nodes");
+        let per_ring = self.mesh.spec.across - 1;
+        let rings = tread.len() / per_ring;
+        let ring_distance = |ring: usize| {
+            tread[ring * per_ring..(ring + 1) * per_ring]
+                .iter()
+                .map(|&(a, _)| distance(a).0)
+                .fold(f64::INFINITY, f64::min)
+        };
+        let ring = t / per_ring;
+        let (before, after) = ((ring + rings - 1) % rings, (ring + 1) % rings);
+        let other = if ring_distance(before) < ring_distance(after) { before } else { after };
+        let (d_near, d_other) = (ring_distance(ring), ring_distance(other));
+        let near_share = if d_near + d_other > 0.0 { d_other / (d_near + d_other) } else { 1.0 };
+        // The pendant is straight across the tread, so it bears on the crown:
+        // the ring's nodes within a tenth of the section height of its
+        // outermost one.
+        let axis = k.q * Vector3::y();
+        let radial = |a: usize| {
+            let d = self.x[a] - k.r;
+            (d - axis * d.dot(&axis)).norm()
+        };
+        let depth = 0.1 * (self.p.mesh.radius - self.p.mesh.rim_radius);
+        let mut moment = m;
+        for (r, share) in [(ring, near_share), (other, 1.0 - near_share)] {
+            let nodes = &tread[r * per_ring..(r + 1) * per_ring];
+            let outer = nodes.iter().map(|&(a, _)| radial(a)).fold(0.0, f64::max);
+            let crown: Vec<(usize, f64)> = nodes.iter().copied().filter(|&(a, _)| radial(a) >= outer - depth).collect();
+            let area: f64 = crown.iter().map(|&(_, a)| a).sum();
+            for (a, node_area) in crown {
+                let force = f * (share * node_area / area);
+                moment -= (self.x[a] - k.r).cross(&force);
+                self.cable_load.push((a, force));
+            }
+        }
+        moment
     }
 
     /// One sub-step of `dt` to the kinematics `k` at its end, with the

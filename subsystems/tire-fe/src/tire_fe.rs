@@ -261,16 +261,20 @@ impl Unit for TireFe {
         for i in 1..=n as u64 {
             let tau = if i == n as u64 { io.h } else { i as f64 * h };
             let k = axle_kinematics(&ports.axle, |r| io.input_at(r, tau))?;
-            let (_, m_cable) = ports.cable.load(|r| io.input_at(r, tau))?;
+            let (f_cable, m_cable) = ports.cable.load(|r| io.input_at(r, tau))?;
             let axis = k.q * Vector3::y();
+            let residual = self.model.place_cable_load(&k, f_cable, m_cable);
             self.model
-                .advance(h, &k, m_cable.dot(&axis))
+                .advance(h, &k, residual.dot(&axis))
                 .map_err(|e| UnitError::new(format!("t = {:.6} s: {}", io.t + tau, e.message)))?;
             end = Some(k);
         }
         let k = end.expect("at least one sub-step");
-        let cable = ports.cable.load(|r| io.input_at(r, io.h))?;
-        self.write(ports, io.values, &k, cable);
+        // The cable's force reaches the axle through the tread (in the rim
+        // force); only the moment it does not make passes on directly.
+        let (_, m_cable) = ports.cable.load(|r| io.input_at(r, io.h))?;
+        let residual = self.model.cable_load.iter().fold(m_cable, |m, &(a, f)| m - (self.model.x[a] - k.r).cross(&f));
+        self.write(ports, io.values, &k, (Vector3::zeros(), residual));
         Ok(())
     }
 }
