@@ -63,6 +63,13 @@ pub fn main(
                 println!("  {k} = {v}");
             }
         }
+        let ledger = &s["energy_ledger"];
+        if let (Some(c), Some(scale)) = (ledger["closure"].as_f64(), ledger["scale_j"].as_f64()) {
+            let coupling = ledger["coupling_energy_error_j"].as_f64().unwrap_or(0.0);
+            println!(
+                "  energy ledger: closes to {c:.2e} of the {scale:.3e} J accounted for (the coupling created {coupling:.3e} J)"
+            );
+        }
         println!("wrote {} and {}", outcome.recording_path.display(), outcome.summary_path.display());
     }
     // Figures are a view of the recording: a plot that cannot be drawn is
