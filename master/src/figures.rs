@@ -88,11 +88,22 @@ fn lookup<'a>(message: &'a Value, flat: &str, steps: &[Step]) -> Option<&'a Valu
     Some(cur)
 }
 
+/// What [`render_run`] did: the files written and, one message each, the
+/// plots it could not draw (a signal not recorded, an event that did not
+/// happen); one plot's problem does not stop the others.
+#[derive(Debug, Default)]
+pub struct Rendered {
+    pub written: Vec<PathBuf>,
+    pub skipped: Vec<String>,
+}
+
 /// Draws every plot of `scenario` from `run_dir/recording.mcap` into
-/// `run_dir/plots/`; returns the files written.
-pub fn render_run(scenario: &Scenario, run_dir: &Path) -> Result<Vec<PathBuf>, String> {
+/// `run_dir/plots/`. Errors only if the recording cannot be read or the
+/// folder not made.
+pub fn render_run(scenario: &Scenario, run_dir: &Path) -> Result<Rendered, String> {
+    let mut out = Rendered::default();
     if scenario.spec.plots.is_empty() {
-        return Ok(Vec::new());
+        return Ok(out);
     }
     let rec = Recording::read(&run_dir.join("recording.mcap"))?;
     let summary: Value = std::fs::read_to_string(run_dir.join("summary.json"))
@@ -101,22 +112,26 @@ pub fn render_run(scenario: &Scenario, run_dir: &Path) -> Result<Vec<PathBuf>, S
         .unwrap_or(Value::Null);
     let dir = run_dir.join("plots");
     std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
-    let mut written = Vec::new();
     for p in &scenario.spec.plots {
         let path = dir.join(format!("{}.png", p.name));
-        let series = match p.kind {
-            PlotKind::Time => time_series(&rec, p, None)?,
-            PlotKind::Profile => profile_series(&rec, p, &summary)?,
-        };
-        let x_label = p.x_label.clone().unwrap_or_else(|| match p.kind {
-            PlotKind::Time => "t (s)".into(),
-            PlotKind::Profile => p.x.clone().unwrap_or("element".into()),
+        let drawn = match p.kind {
+            PlotKind::Time => time_series(&rec, p, None),
+            PlotKind::Profile => profile_series(&rec, p, &summary),
+        }
+        .and_then(|series| {
+            let x_label = p.x_label.clone().unwrap_or_else(|| match p.kind {
+                PlotKind::Time => "t (s)".into(),
+                PlotKind::Profile => p.x.clone().unwrap_or("element".into()),
+            });
+            lines(&path, p.title.as_deref().unwrap_or(&p.name), &x_label, p.y_label.as_deref().unwrap_or(""), &series)
+                .map_err(|e| format!("plot \"{}\": {e}", p.name))
         });
-        lines(&path, p.title.as_deref().unwrap_or(&p.name), &x_label, p.y_label.as_deref().unwrap_or(""), &series)
-            .map_err(|e| format!("plot \"{}\": {e}", p.name))?;
-        written.push(path);
+        match drawn {
+            Ok(()) => out.written.push(path),
+            Err(e) => out.skipped.push(e),
+        }
     }
-    Ok(written)
+    Ok(out)
 }
 
 /// The time series of a plot, labelled by signal (and `suffix`).

@@ -111,6 +111,7 @@ impl Metrics {
                     | MetricKind::IntervalChanges
                     | MetricKind::IntervalMaxima
                     | MetricKind::MaxWithin
+                    | MetricKind::TimeOfMaxWithin
                     | MetricKind::MeanWithin
                     | MetricKind::MeanDropRate
             );
@@ -137,6 +138,7 @@ impl Metrics {
                     MetricKind::IntervalChanges
                     | MetricKind::IntervalMaxima
                     | MetricKind::MaxWithin
+                    | MetricKind::TimeOfMaxWithin
                     | MetricKind::MeanWithin
                     | MetricKind::MeanDropRate,
                     Some(list),
@@ -145,6 +147,7 @@ impl Metrics {
                     MetricKind::IntervalChanges
                     | MetricKind::IntervalMaxima
                     | MetricKind::MaxWithin
+                    | MetricKind::TimeOfMaxWithin
                     | MetricKind::MeanWithin
                     | MetricKind::MeanDropRate,
                     _,
@@ -167,19 +170,29 @@ impl Metrics {
                 (_, Some(_)) => return Err(err("labels", "only label takes `labels`".into())),
                 (_, None) => Vec::new(),
             };
-            let windowed = matches!(kind, MetricKind::MaxWithin | MetricKind::MeanWithin | MetricKind::MaxDropRate);
+            let windowed = matches!(
+                kind,
+                MetricKind::MaxWithin | MetricKind::TimeOfMaxWithin | MetricKind::MeanWithin | MetricKind::MaxDropRate
+            );
             let window = match (windowed, window) {
                 (true, Some(w)) if w.is_finite() && *w > 0.0 => *w,
                 (true, _) => return Err(err("window", "this kind needs a window > 0 (s)".into())),
                 (false, Some(_)) => {
-                    return Err(err("window", "only max-within, mean-within and max-drop-rate take a window".into()));
+                    return Err(err(
+                        "window",
+                        "only max-within, time-of-max-within, mean-within and max-drop-rate take a window".into(),
+                    ));
                 }
                 (false, None) => 0.0,
             };
             let average = match (kind, average) {
-                (MetricKind::MaxWithin, Some(a)) if a.is_finite() && *a >= 0.0 => *a,
-                (MetricKind::MaxWithin, Some(_)) => return Err(err("average", "expected a duration >= 0 (s)".into())),
-                (_, Some(_)) => return Err(err("average", "only max-within takes an average".into())),
+                (MetricKind::MaxWithin | MetricKind::TimeOfMaxWithin, Some(a)) if a.is_finite() && *a >= 0.0 => *a,
+                (MetricKind::MaxWithin | MetricKind::TimeOfMaxWithin, Some(_)) => {
+                    return Err(err("average", "expected a duration >= 0 (s)".into()));
+                }
+                (_, Some(_)) => {
+                    return Err(err("average", "only max-within and time-of-max-within take an average".into()));
+                }
                 (_, None) => 0.0,
             };
             let rate = matches!(kind, MetricKind::MaxDropRate | MetricKind::MeanDropRate);
@@ -347,7 +360,7 @@ impl Metrics {
                         m.armed = x <= 0.0;
                     }
                 }
-                MetricKind::MaxWithin => {
+                MetricKind::MaxWithin | MetricKind::TimeOfMaxWithin => {
                     if m.trigger.is_none() && out(m.when[0]) > m.threshold {
                         m.trigger = Some(t);
                     }
@@ -401,7 +414,7 @@ impl Metrics {
             .filter(|m| m.seen)
             .map(|m| {
                 let v = match m.kind {
-                    MetricKind::TimeOfMax => json!(m.time),
+                    MetricKind::TimeOfMax | MetricKind::TimeOfMaxWithin => json!(m.time),
                     MetricKind::DescentAfter => json!(m.start.unwrap_or(m.value) - m.value),
                     MetricKind::LocalMaxima | MetricKind::IntervalChanges | MetricKind::IntervalMaxima => {
                         json!(m.maxima)

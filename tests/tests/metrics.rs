@@ -48,6 +48,14 @@ threshold = 3.0
 window = 0.2
 
 [[metrics]]
+name = "time_of_fastest_after_3_m_s"
+kind = "time-of-max-within"
+signal = "mass.body.v[3]"
+when = ["mass.body.r[3]"]
+threshold = 3.0
+window = 0.2
+
+[[metrics]]
 name = "mean_speed_after_3_m_m_s"
 kind = "mean-within"
 signal = "mass.body.v[3]"
@@ -89,6 +97,8 @@ at_metric = "time_at_3_m_s"
     // step's change (g * 1 ms = 0.0098 m/s).
     let t3 = (10.0 - (100.0 - 2.0 * G * 3.0f64).sqrt()) / G;
     assert!((get("speed_after_3_m_m_s") - (10.0 - G * t3)).abs() < G * 1e-3, "{m}");
+    // ... and it is the speed at the trigger (it falls from then on).
+    assert!((get("time_of_fastest_after_3_m_s") - t3).abs() < 1e-3, "{m}");
     // The same speed taken at the trigger's instant by `final` at_metric.
     assert!((get("speed_at_3_m_m_s") - (10.0 - G * t3)).abs() < G * 1e-3, "{m}");
     // The speed falls linearly, so its time mean over the 0.2 s after the

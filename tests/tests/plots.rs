@@ -11,7 +11,10 @@ fn is_png(path: &std::path::Path) -> bool {
 
 /// The rebound rig (0.05 s of it) draws its three figures; a plot naming a
 /// signal that was not recorded is a warning naming plot and signal, and
-/// the run still succeeds (exit 0).
+/// the run still succeeds (exit 0). Regression: the first plot that could
+/// not be drawn stopped the rest (a pendant shape after a tire touch that
+/// never happened hid the engagement's stress plots); the plot after it
+/// is drawn.
 #[test]
 fn a_run_draws_its_figures_and_plot_redraws_them() {
     ensure_plugins();
@@ -21,7 +24,7 @@ fn a_run_draws_its_figures_and_plot_redraws_them() {
     std::fs::write(
         &file,
         format!(
-            "base = \"{}\"\n[master]\nstop_time = 0.05\n\n[[plots]]\nname = \"missing\"\ny = [\"hook.no_such_output\"]\n",
+            "base = \"{}\"\n[master]\nstop_time = 0.05\n\n[[plots]]\nname = \"missing\"\ny = [\"hook.no_such_output\"]\n\n[[plots]]\nname = \"after\"\ny = [\"hook.tip_height\"]\n",
             base.display()
         ),
     )
@@ -32,6 +35,7 @@ fn a_run_draws_its_figures_and_plot_redraws_them() {
     assert!(o.status.success(), "{err}");
     // `[[plots]]` in the variant replaces the base's list (arrays are replaced whole).
     assert!(err.contains("plot \"missing\"") && err.contains("hook.no_such_output"), "{err}");
+    assert!(is_png(&out.join("plots/after.png")), "the plot after the missing one");
     std::fs::write(&file, format!("base = \"{}\"\n[master]\nstop_time = 0.05\n", base.display())).unwrap();
     let o = Command::new(tailhook_binary()).arg("run").arg(&file).arg("--out").arg(&out).arg("-q").output().unwrap();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));

@@ -489,6 +489,8 @@ pub enum MetricKind {
     /// the `when` signal exceeds `threshold` (the engagement force: the
     /// peak of the hook-cable force in the impact after first contact).
     MaxWithin,
+    /// The time of that largest value, s (as `max-within`, same keys).
+    TimeOfMaxWithin,
     /// The time mean of the signal over `window` seconds after the first
     /// instant the `when` signal exceeds `threshold` (each macro step's
     /// value weighted by the step): the engagement force as the plateau of

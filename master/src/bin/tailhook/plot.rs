@@ -39,5 +39,9 @@ pub fn run_plots(dir: &Path) -> Result<Vec<std::path::PathBuf>, String> {
         .as_str()
         .ok_or_else(|| format!("{}: no scenario_path (recorded by an older tailhook?)", path.display()))?;
     let scenario = scenario::load(Path::new(file)).map_err(|e| e.to_string())?;
-    figures::render_run(&scenario, dir)
+    let r = figures::render_run(&scenario, dir)?;
+    for e in &r.skipped {
+        eprintln!("warning: {e}");
+    }
+    Ok(r.written)
 }

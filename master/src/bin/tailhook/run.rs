@@ -75,10 +75,14 @@ pub fn main(
     // Figures are a view of the recording: a plot that cannot be drawn is
     // reported, the run still succeeded.
     match tailhook_master::figures::render_run(&scenario, &opts.out_dir) {
-        Ok(written) if !quiet && !written.is_empty() => {
-            println!("plots: {}", opts.out_dir.join("plots").display());
+        Ok(r) => {
+            for e in &r.skipped {
+                eprintln!("warning: {e}");
+            }
+            if !quiet && !r.written.is_empty() {
+                println!("plots: {}", opts.out_dir.join("plots").display());
+            }
         }
-        Ok(_) => {}
         Err(e) => eprintln!("warning: {e}"),
     }
     Ok(Outcome::Done)
