@@ -257,7 +257,14 @@ impl Metrics {
             let (before, rest) = self.items.split_at_mut(k);
             let m = &mut rest[0];
             if let Some(s) = m.stop_when {
-                m.stopped |= out(s) > 0.5;
+                let stopping = !m.stopped && out(s) > 0.5;
+                // A flight the stop interrupts (the hook engaging the cable
+                // in mid-rebound) counts with its top so far.
+                if stopping && m.kind == MetricKind::IntervalMaxima && m.interval_start.is_some() {
+                    m.maxima.push(m.value);
+                    m.interval_start = None;
+                }
+                m.stopped |= stopping;
             }
             if t < m.from_time || m.stopped {
                 continue;

@@ -45,6 +45,15 @@ fn level_case_is_arrested_inside_the_mk7_envelope() {
     assert!(engine > 0.7 * input && engine < input, "engine {engine} J of {input} J");
     let coupling = s["coupling_energy_error_j"].as_f64().unwrap().abs();
     assert!(coupling < 1e-3 * kinetic, "coupling energy error {coupling} J");
+    // Engaged in the downward phase of the first rebound: the rebound list
+    // is that one flight, with its top (measured 0.070 m, below the
+    // pendant's top at 0.097 m). Regression: a flight the engagement
+    // interrupted was left out, so the list was empty.
+    assert_eq!(s["metrics"]["engagement_phase"], "downward phase of rebound 1");
+    let heights = s["metrics"]["hook_rebound_heights_m"].as_array().unwrap();
+    assert_eq!(heights.len(), 1, "{heights:?}");
+    let top = heights[0].as_f64().unwrap();
+    assert!((0.03..0.097).contains(&top), "first rebound {top} m");
     // The energy ledger per unit closes: the units' residuals plus the
     // coupling's error within 2 % of the energy the run accounts for (the
     // issue's band; measured 0.76 %). Regression: the pendant booked its

@@ -479,7 +479,9 @@ pub enum MetricKind {
     IntervalChanges,
     /// For the same intervals as `interval-changes`, the signal's largest
     /// value in each: with the hook's `tip_height`, the rebound heights,
-    /// one per flight however the tip vibrates during it.
+    /// one per flight however the tip vibrates during it. With `stop_when`,
+    /// the interval the stop interrupts counts with its largest value so
+    /// far (the flight in which the hook engages).
     IntervalMaxima,
     /// The final value of a code signal (1, 2, ...) as its name in
     /// `labels`; absent while the code is 0 (nothing to name yet). With
