@@ -127,6 +127,31 @@ fn tire_cable_cases_of_the_seed() {
     assert_eq!(labels, ["none", "none", "touch"], "{labels:?}");
 }
 
+/// Seed 4.2's d = 10 m rollover with FE main tires, whose tread now takes
+/// the pendant's load (tire-fe's crown rings): both mains still roll over
+/// the pendant, and each main tire's books close to 1 % of the energy the
+/// run accounts for (measured 36.6 kJ of 3.3e7 J, 0.11 %: the cable sees a
+/// rigid wheel while the tread deforms under it; 2.4 kJ without a cable).
+/// 0.3 s: the wheels cross the pendant at 89 ms.
+#[test]
+fn fe_main_tires_roll_over_the_pendant_at_d_10() {
+    let plugin = toml::Value::String("tire-fe".into());
+    let s = run(&[
+        ("master.stop_time", toml::Value::Float(0.3)),
+        ("units.uav.parameters.x0", toml::Value::Float(-10.0)),
+        ("units.tire_mlg_left.plugin", plugin.clone()),
+        ("units.tire_mlg_right.plugin", plugin),
+    ]);
+    let ledger = &s["energy_ledger"];
+    let scale = ledger["scale_j"].as_f64().unwrap();
+    for w in ["tire_mlg_left", "tire_mlg_right"] {
+        assert_eq!(s["metrics"][format!("{w}_cable_interaction")], "rollover", "{w}");
+        let r = ledger["units"][w]["residual_j"].as_f64().unwrap();
+        println!("{w}: residual {r} J of {scale} J");
+        assert!(r.abs() < 0.01 * scale, "{w}: residual {r} J");
+    }
+}
+
 /// The pendant's two levels (lumped string, and with bending stiffness)
 /// see the hook arrive at the same time, within one macro step (0.1 ms):
 /// engagement is the hook reaching the pendant, which bending barely moves.
