@@ -39,7 +39,11 @@ impl Ledger {
             let err = |k: &str, m: String| ScenarioError::at(&scenario.file, format!("ledger.{name}.{k}"), m);
             let unit = sys.units.iter().position(|u| &u.name == name).ok_or_else(|| {
                 let known: Vec<&str> = sys.units.iter().map(|u| u.name.as_str()).collect();
-                err("", format!("unknown unit; the scenario's units are {known:?}"))
+                ScenarioError::at(
+                    &scenario.file,
+                    format!("ledger.{name}"),
+                    format!("unknown unit; the scenario's units are {known:?}"),
+                )
             })?;
             let lists = category_lists(spec);
             let mut outputs: [Vec<usize>; 5] = Default::default();

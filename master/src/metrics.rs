@@ -280,7 +280,7 @@ impl Metrics {
             };
             match m.kind {
                 MetricKind::Final => {
-                    if m.at_metric.is_none_or(|r| before[r].seen && before[r].time == t) {
+                    if at_metric_now(m, before, t) {
                         m.value = x;
                         m.time = t;
                         m.seen = true;
@@ -333,7 +333,7 @@ impl Metrics {
                     m.seen = true;
                 }
                 MetricKind::Label => {
-                    let now = m.at_metric.is_none_or(|r| before[r].seen && before[r].time == t);
+                    let now = at_metric_now(m, before, t);
                     let valid = x.round() >= 1.0 && (x.round() as usize) <= m.labels.len();
                     if now && valid {
                         m.value = x;
@@ -433,4 +433,10 @@ impl Metrics {
             })
             .collect()
     }
+}
+
+/// Whether `m` takes its value now: always without `at_metric`, else when
+/// that earlier metric last took its value at `t`.
+fn at_metric_now(m: &Metric, before: &[Metric], t: f64) -> bool {
+    m.at_metric.is_none_or(|r| before[r].seen && before[r].time == t)
 }

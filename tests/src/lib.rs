@@ -145,6 +145,27 @@ pub fn run_text(dir: &Path, text: &str) -> Result<tailhook_master::RunOutcome, t
     tailhook_master::run(&scenario, &tailhook_master::RunOptions { out_dir: dir.join("out"), ..Default::default() })
 }
 
+/// Runs a shipped scenario (`relative` to the workspace) with `edits`
+/// (dotted keys, as `--set` takes them) in a scratch folder; its
+/// summary.json, or the refusal or unit failure as text.
+pub fn run_shipped(relative: &str, edits: &[(&str, toml::Value)]) -> Result<serde_json::Value, String> {
+    use tailhook_master::scenario::{key_path, load_with};
+    ensure_plugins();
+    let file = workspace_root().join(relative);
+    let edits: Vec<_> = edits
+        .iter()
+        .map(|(k, v)| Ok((key_path(k).map_err(|e| e.to_string())?, v.clone())))
+        .collect::<Result<_, String>>()?;
+    let scenario = load_with(&file, &edits).map_err(|e| e.to_string())?;
+    let d = tempfile::tempdir().map_err(|e| e.to_string())?;
+    let opts = tailhook_master::RunOptions { out_dir: d.path().to_path_buf(), ..Default::default() };
+    let outcome = tailhook_master::run(&scenario, &opts).map_err(|e| e.to_string())?;
+    match outcome.failure {
+        Some(f) => Err(format!("{f:?}")),
+        None => Ok(outcome.summary),
+    }
+}
+
 /// Reads every message of an MCAP file as (topic, log_time, JSON).
 pub fn read_mcap(path: &Path) -> Vec<(String, u64, serde_json::Value)> {
     let bytes = std::fs::read(path).unwrap();

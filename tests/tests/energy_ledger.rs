@@ -10,19 +10,10 @@
 //! port work summed over the units is by construction the energy the
 //! coupling created (round-off bound 1e-9 of the scale).
 
-use tailhook_master::scenario::{key_path, load_with};
-use tailhook_tests::{ensure_plugins, workspace_root};
+use tailhook_tests::run_shipped;
 
 fn ledger(edits: &[(&str, toml::Value)]) -> Result<serde_json::Value, String> {
-    ensure_plugins();
-    let file = workspace_root().join("scenarios/paper/landing_roll_0.toml");
-    let edits: Vec<_> = edits.iter().map(|(k, v)| (key_path(k).unwrap(), v.clone())).collect();
-    let scenario = load_with(&file, &edits).map_err(|e| e.to_string())?;
-    let d = tempfile::tempdir().unwrap();
-    let opts = tailhook_master::RunOptions { out_dir: d.path().to_path_buf(), ..Default::default() };
-    let outcome = tailhook_master::run(&scenario, &opts).map_err(|e| e.to_string())?;
-    assert!(outcome.failure.is_none(), "{:?}", outcome.failure);
-    Ok(outcome.summary["energy_ledger"].clone())
+    Ok(run_shipped("scenarios/paper/landing_roll_0.toml", edits)?["energy_ledger"].clone())
 }
 
 #[test]

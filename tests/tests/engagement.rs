@@ -5,18 +5,10 @@
 //! paper saw them; the cable's two fidelity levels agree on the engagement.
 
 use tailhook_master::scenario::{key_path, load_with};
-use tailhook_tests::{ensure_plugins, workspace_root};
+use tailhook_tests::{ensure_plugins, run_shipped, workspace_root};
 
 fn run(edits: &[(&str, toml::Value)]) -> serde_json::Value {
-    ensure_plugins();
-    let file = workspace_root().join("scenarios/paper/engagement.toml");
-    let edits: Vec<_> = edits.iter().map(|(k, v)| (key_path(k).unwrap(), v.clone())).collect();
-    let scenario = load_with(&file, &edits).unwrap();
-    let d = tempfile::tempdir().unwrap();
-    let opts = tailhook_master::RunOptions { out_dir: d.path().to_path_buf(), ..Default::default() };
-    let outcome = tailhook_master::run(&scenario, &opts).unwrap();
-    assert!(outcome.failure.is_none(), "{:?}", outcome.failure);
-    outcome.summary
+    run_shipped("scenarios/paper/engagement.toml", edits).unwrap()
 }
 
 fn num(s: &serde_json::Value, k: &str) -> f64 {

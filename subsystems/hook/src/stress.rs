@@ -76,19 +76,9 @@ pub fn von_mises_of(sec: &Section, load: &[f64; 6]) -> f64 {
     (sigma * sigma + 3.0 * tau * tau).sqrt()
 }
 
-/// Von Mises stress (Pa) of the shank section at `s` metres from the pivot.
-pub fn von_mises_at(p: &HookParams, sec: &Section, e: &Evaluation, d: &Drive, s: f64) -> f64 {
-    von_mises_of(sec, &hook_frame_load(p, e, d, s))
-}
-
 /// Where the peak is searched: `STATIONS` sections from the pivot, m.
 pub fn peak_stations(p: &HookParams) -> impl Iterator<Item = f64> + '_ {
     (0..STATIONS).map(|k| p.length * k as f64 / STATIONS as f64)
-}
-
-/// Peak von Mises stress over the shank (Pa) and its distance from the pivot (m).
-pub fn peak_von_mises(p: &HookParams, sec: &Section, e: &Evaluation, d: &Drive) -> (f64, f64) {
-    peak_of(p, sec, &peak_stations(p).map(|s| hook_frame_load(p, e, d, s)).collect::<Vec<_>>())
 }
 
 /// Peak von Mises stress (Pa) and its station (m) from the loads at

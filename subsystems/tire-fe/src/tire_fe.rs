@@ -257,13 +257,13 @@ impl Unit for TireFe {
     fn step(&mut self, ports: &TireFePorts, io: &mut StepIo<'_>) -> Result<(), UnitError> {
         let n = (io.h / self.model.stable_step).ceil().max(1.0);
         let h = io.h / n;
-        let mut end = None;
+        let (mut end, mut residual) = (None, Vector3::zeros());
         for i in 1..=n as u64 {
             let tau = if i == n as u64 { io.h } else { i as f64 * h };
             let k = axle_kinematics(&ports.axle, |r| io.input_at(r, tau))?;
             let (f_cable, m_cable) = ports.cable.load(|r| io.input_at(r, tau))?;
             let axis = k.q * Vector3::y();
-            let residual = self.model.place_cable_load(&k, f_cable, m_cable);
+            residual = self.model.place_cable_load(&k, f_cable, m_cable);
             self.model
                 .advance(h, &k, residual.dot(&axis))
                 .map_err(|e| UnitError::new(format!("t = {:.6} s: {}", io.t + tau, e.message)))?;
@@ -271,9 +271,8 @@ impl Unit for TireFe {
         }
         let k = end.expect("at least one sub-step");
         // The cable's force reaches the axle through the tread (in the rim
-        // force); only the moment it does not make passes on directly.
-        let (_, m_cable) = ports.cable.load(|r| io.input_at(r, io.h))?;
-        let residual = self.model.cable_load.iter().fold(m_cable, |m, &(a, f)| m - (self.model.x[a] - k.r).cross(&f));
+        // force); only the moment it does not make (the last sub-step's, at
+        // the step's end inputs) passes on directly.
         self.write(ports, io.values, &k, (Vector3::zeros(), residual));
         Ok(())
     }
