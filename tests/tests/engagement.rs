@@ -21,7 +21,7 @@ fn num(s: &serde_json::Value, k: &str) -> f64 {
 /// the thrust's work (at least 70 %, measured 80 %: the rest is the
 /// accumulator gas, sheave friction, the gear's dampers and strain, the
 /// struts and the cable, per the arresting-gear ledger), and the energy the coupling itself
-/// creates is below 0.1 % of the kinetic energy (measured 16 kJ, 0.05 %).
+/// creates is below 0.1 % of the kinetic energy (measured 64 J).
 #[test]
 fn level_case_is_arrested_inside_the_mk7_envelope() {
     let s = run(&[]);
@@ -48,7 +48,7 @@ fn level_case_is_arrested_inside_the_mk7_envelope() {
     assert!((0.03..0.097).contains(&top), "first rebound {top} m");
     // The energy ledger per unit closes: the units' residuals plus the
     // coupling's error within 2 % of the energy the run accounts for (the
-    // issue's band; measured 0.76 %). Regression: the pendant booked its
+    // issue's band). Regression: the pendant booked its
     // contact and dashpot dissipation with the half-step velocities the
     // forces were evaluated with, and its own books missed 3.7 MJ of the
     // 42.4 MJ the hook did on it (closure 8.4 %).
@@ -56,6 +56,14 @@ fn level_case_is_arrested_inside_the_mk7_envelope() {
     println!("energy ledger: {}", serde_json::to_string_pretty(ledger).unwrap());
     let closure = ledger["closure"].as_f64().unwrap();
     assert!(closure < 0.02, "energy ledger closes to {closure}");
+    // Regression (lip-and-groove corner): each pendant element took only
+    // the capsule it penetrated most, so the engaged pendant's force flipped
+    // between the groove and the lip from one sub-step to the next and the
+    // contact put 0.76 MJ into the pendant (closure 0.79 %, coupling 15 kJ).
+    // With every capsule pushing: measured 7.9e-5 and 64 J. Bound 1e-3: ten
+    // times the 1e-4 each unit of the landing closes its own books to (the
+    // ledger test), an eighth of what the bug left.
+    assert!(closure < 1e-3, "energy ledger closes to {closure} (the corner regression)");
     let cable = ledger["units"]["cable"]["residual_j"].as_f64().unwrap();
     assert!(cable.abs() < 0.02 * kinetic, "cable residual {cable} J");
 }
