@@ -244,3 +244,23 @@ fn graded_pendant_agrees_with_the_uniform_one() {
         assert!((g / u - 1.0).abs() < 0.01, "{k}: graded {g} vs uniform {u}");
     }
 }
+
+/// Regression (hook-fe's head frame): the cable placed its capsules in the
+/// hook-point node's own frame, and the engaged pendant's couple on the lip
+/// spun that node (a few grams of rotary inertia) at up to 2000 rad/s,
+/// swinging the lip and shank capsules through the pendant: the run failed
+/// at 0.32 s with a non-finite node state (at a 25 us macro step the
+/// coupling created 14.5 MJ first). The head frame is now the head region's
+/// chord. Through 0.4 s with hook-fe: it completes, and the energy the
+/// coupling creates stays under 1 kJ (measured 34 J over the full run;
+/// 1 kJ is 3e-5 of the kinetic energy, the order the level case keeps).
+#[test]
+fn hook_fe_exchange_with_the_engaged_pendant_stays_bounded() {
+    let s = run(&[
+        ("master.stop_time", toml::Value::Float(0.4)),
+        ("units.hook.plugin", toml::Value::String("hook-fe".into())),
+    ]);
+    assert_eq!(s["metrics"]["engagement_phase"], "upward phase of rebound 1");
+    let coupling = s["coupling_energy_error_j"].as_f64().unwrap().abs();
+    assert!(coupling < 1e3, "coupling energy error {coupling} J");
+}

@@ -15,10 +15,21 @@
 //!    attachment node (offset along the node's z axis);
 //! 6. `head`: the cable's load, its force split linearly between the two
 //!    nodes around the contact point (`head.contact_point`, head frame) and
-//!    the rest of its moment about the hook point as a couple, so the
-//!    resultant force and moment are the cable's exactly;
+//!    the rest of its moment about the hook point as a couple of forces on
+//!    the hook-point node and the head-region node (torsion alone on the
+//!    hook-point node's rotation), so the resultant force and moment are the
+//!    cable's exactly;
 //! 7. `joints`: the joint rates and the pivot load;
 //! 8. `advance`: the central difference, then node 0 placed at t_{n+1}.
+//!
+//! The `head` node the cable places its capsules in is the head region as a
+//! rigid piece ([`HookFe::head_frame`]): origin at the hook-point node, x
+//! along the chord to the head-region node, roll from the joints. Taken
+//! from the hook-point node's own rotation, whose rotary inertia is a few
+//! grams' worth, the engaged pendant's couple on the lip spun that node at
+//! up to 2000 rad/s, which swung the lip and shank capsules through the
+//! pendant and the exchange diverged (hook-fe failed 0.25 s into the
+//! arrest).
 //!
 //! Viscous loads at t_n use the centred-velocity prediction of the
 //! integrator. The pivot load and the contact force outputs are means over the macro step's
@@ -35,7 +46,7 @@ use crate::params::HookParams;
 use crate::ports::{HookPorts, Level, read_params};
 use crate::regions::{region_code, station_fraction};
 use crate::unit::{check_drive, drive_at, read_drive};
-use nalgebra::Vector3;
+use nalgebra::{UnitQuaternion, Vector3};
 use serde::{Deserialize, Serialize};
 use tailhook_interfaces::{RealRef, StepIo, Unit, UnitError, UnitInfo, Values, VariableTable};
 use tailhook_mechanics::central_difference::{
@@ -95,6 +106,9 @@ pub struct HookFe {
     tangential: TangentialState,
     /// Effective mass at the hook point, I_pitch / L^2, kg.
     effective_mass: f64,
+    /// The node that ends the head region (the head frame's chord runs from
+    /// the hook-point node to it).
+    head_ref: usize,
     /// The sub-step the mesh allows, s.
     stable: f64,
     substeps: usize,
@@ -212,7 +226,15 @@ impl HookFe {
             loads[k].force += fa;
             loads[k + 1].force += fb;
             let applied = (self.nodes[k].position - r_tip).cross(&fa) + (self.nodes[k + 1].position - r_tip).cross(&fb);
-            loads[if frac < 0.5 { k } else { k + 1 }].moment += d.m_head - applied;
+            let rest = d.m_head - applied;
+            let chord = self.nodes[self.head_ref].position - r_tip;
+            let ell = chord.norm();
+            let e = chord / ell;
+            let torsion = e * e.dot(&rest);
+            let pair = (rest - torsion).cross(&e) / ell;
+            loads[self.head_ref].force += pair;
+            loads[tip].force -= pair;
+            loads[tip].moment += torsion;
         }
 
         // 7. joints
@@ -258,6 +280,24 @@ impl HookFe {
         r0.angular_velocity = (d.w + d1.w) * 0.5 + f1.u1 * theta_rate + f1.u2 * psi_rate;
         self.previous_loads = loads;
         Ok(x)
+    }
+
+    /// The head region as a rigid piece, for the cable: orientation (the
+    /// joints' hook frame turned so that its x axis lies along the chord
+    /// from the hook-point node to `head_ref`) and angular velocity (the
+    /// chord's turning rate plus the joints' rate about it), D.
+    fn head_frame(&self, d: &Drive) -> (UnitQuaternion<f64>, Vector3<f64>) {
+        let (tip, r) = (&self.nodes[self.nodes.len() - 1], &self.nodes[self.head_ref]);
+        let chord = r.position - tip.position;
+        let ell = chord.norm();
+        let e = chord / ell;
+        let joints = HookFrame::new(&d.q, self.theta, self.psi);
+        let x = joints.q * Vector3::x();
+        let turn = UnitQuaternion::rotation_between(&x, &e).unwrap_or_else(UnitQuaternion::identity);
+        let dv = r.velocity - tip.velocity;
+        let e_rate = (dv - e * e.dot(&dv)) / ell;
+        let about = e.dot(&joints.omega(&d.w, self.theta_rate, self.psi_rate));
+        (turn * joints.q, e.cross(&e_rate) + e * about)
     }
 
     /// Writes every output at the current state with drive `d` (t_{n+1}).
@@ -337,12 +377,12 @@ impl HookFe {
         values.set_vec3(&c.pivot.f, x.pivot_force.into());
         values.set_vec3(&c.pivot.m, x.pivot_moment.into());
         values.set_vec3(&c.head.r, t.position.into());
-        let q = t.orientation;
+        let (q, w) = self.head_frame(d);
         for (i, v) in [q.w, q.i, q.j, q.k].into_iter().enumerate() {
             values.set_real(c.head.q[i], v);
         }
         values.set_vec3(&c.head.v, t.velocity.into());
-        values.set_vec3(&c.head.w, t.angular_velocity.into());
+        values.set_vec3(&c.head.w, w.into());
 
         let mp = self.mesh.mass_properties();
         values.set_real(ports.mass, mp.mass);
@@ -388,6 +428,18 @@ fn structural_damping(x: &[Vector3<f64>], v: &[Vector3<f64>], m: &[NodalMass], a
         })
         .collect();
     (f, power)
+}
+
+/// The node nearest the far end of the head-shank junction capsule (the
+/// head region's extent along the shank, head frame x), never the hook-point
+/// node itself.
+fn head_reference_node(mesh: &HookMesh, p: &HookParams) -> usize {
+    let j = &p.head.capsules[2];
+    let reach = j.a[0].max(j.b[0]).max(1e-3);
+    let s = p.length - reach;
+    let tip = mesh.tip();
+    let nearest = (0..tip).min_by(|&a, &b| (mesh.stations[a] - s).abs().total_cmp(&(mesh.stations[b] - s).abs()));
+    nearest.unwrap_or(0).min(tip - 1)
 }
 
 fn contact_point(ports: &HookPorts, value: impl Fn(RealRef) -> f64) -> Vector3<f64> {
@@ -442,6 +494,7 @@ impl Unit for HookFe {
         law.validate().map_err(|m| UnitError::new(format!("hook-fe: {m}")))?;
         let effective_mass = params.effective_tip_mass();
         let tip = nodes.len() - 1;
+        let head_ref = head_reference_node(&mesh, &params);
         let root = mesh.masses[0];
         let mut stable = stable_step(&mesh.beams);
         stable = stable.min(SAFETY_FACTOR * spring_step(law.max_stiffness(params.tip_radius), mesh.masses[tip].mass));
@@ -468,6 +521,7 @@ impl Unit for HookFe {
             psi_rate: params.initial_psi_rate,
             tangential: TangentialState::default(),
             effective_mass,
+            head_ref,
             stable,
             substeps: 0,
             dissipated: 0.0,
