@@ -199,10 +199,12 @@ fn every_fidelity_combination_checks() {
 /// impact (0.095 s: contact at 77 ms plus the 11.9 ms window) and they
 /// agree: engagement time within 0.5 ms (measured 77.1-77.4 ms: hook-fe's
 /// straight centreline puts its head a fraction further aft) and the
-/// first-impact force within 50 % of the base case's 62 kN: seven of the
-/// eight measure 58-62 kN, hook-fe + cable-string + tire-fe 84 kN (the
-/// hook-cable force rattles between macro steps, and a spike inside the
-/// 11.9 ms window moves its mean).
+/// first-impact force within 25 % of the base case's 60 kN: seven of the
+/// eight measure 57-62 kN, hook-fe + cable-string + tire-point 49 kN (the
+/// FE head meets the impact with its local mass, and the string has no
+/// bending stiffness to spread it). Regression: before every head capsule
+/// pushed the pendant, hook-fe + cable-string + tire-fe measured 84 kN
+/// (the force flipping between the lip and the groove) and the bound was 50 %.
 #[test]
 fn every_fidelity_combination_runs_through_the_first_impact() {
     let short = ("master.stop_time", toml::Value::Float(0.095));
@@ -223,7 +225,7 @@ fn every_fidelity_combination_runs_through_the_first_impact() {
                 let (t, f) = (num(&s, "engagement_time_s"), num(&s, "engagement_force_n"));
                 println!("{hook} + {cable} + {tire}: engaged at {t} s, first impact {f} N");
                 assert!((t - t0).abs() <= 5e-4, "{hook} + {cable} + {tire}: {t} s vs {t0} s");
-                assert!((f / f0 - 1.0).abs() < 0.5, "{hook} + {cable} + {tire}: {f} N vs {f0} N");
+                assert!((f / f0 - 1.0).abs() < 0.25, "{hook} + {cable} + {tire}: {f} N vs {f0} N");
             }
         }
     }
@@ -263,4 +265,28 @@ fn hook_fe_exchange_with_the_engaged_pendant_stays_bounded() {
     assert_eq!(s["metrics"]["engagement_phase"], "upward phase of rebound 1");
     let coupling = s["coupling_energy_error_j"].as_f64().unwrap().abs();
     assert!(coupling < 1e3, "coupling energy error {coupling} J");
+}
+
+/// The first impact does not depend on the master algorithm or on the
+/// pendant's mesh near the hook. Against the iterative master (each macro
+/// step repeated until the exchanged values agree; it averages 12
+/// iterations a step here): the first-impact force and the hook stress
+/// within 0.1 % (measured 0.003 % and 0.005 %), so the 0.1 ms Gauss-Seidel
+/// exchange is converged. Against the pendant at half the element length
+/// within 4 m (25 mm): both within 1 % (measured 0.07 % and 0.5 %), while
+/// the instantaneous peak grows (153 -> 208 kN: a lighter node struck
+/// harder for a shorter time), which is why the mean is the figure.
+#[test]
+fn first_impact_is_converged_in_coupling_and_mesh() {
+    let short = ("master.stop_time", toml::Value::Float(0.09));
+    let base = run(std::slice::from_ref(&short));
+    let iterative = run(&[short.clone(), ("master.algorithm", toml::Value::String("iterative".into()))]);
+    let fine = run(&[short.clone(), ("units.cable.parameters.element_length", toml::Value::Float(0.025))]);
+    for key in ["engagement_force_n", "hook_max_von_mises_pa"] {
+        let b = num(&base, key);
+        let (i, f) = (num(&iterative, key), num(&fine, key));
+        println!("{key}: Gauss-Seidel {b}, iterative {i}, 25 mm {f}");
+        assert!((i / b - 1.0).abs() < 1e-3, "{key}: iterative {i} vs {b}");
+        assert!((f / b - 1.0).abs() < 1e-2, "{key}: 25 mm pendant {f} vs {b}");
+    }
 }
