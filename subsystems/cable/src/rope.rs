@@ -106,6 +106,13 @@ pub struct Rope {
     pub tension: Vec<f64>,
     /// The previous step, s (0 before the first).
     pub previous_step: f64,
+    /// The longest interior element (all but the two end elements, which
+    /// carry the lead to the sheaves and the payout) at the last
+    /// [`Rope::internal_forces`], m: between nodes 1 and n - 2 no node lies
+    /// further than k of these from the node k places before it, which lets
+    /// a contact skip runs of far elements.
+    #[serde(skip)]
+    pub longest_element: f64,
 }
 
 impl Rope {
@@ -168,6 +175,7 @@ impl Rope {
             rest,
             x,
             previous_step: 0.0,
+            longest_element: f64::INFINITY,
         }
     }
 
@@ -241,9 +249,13 @@ impl Rope {
         let damper_force = &mut self.damper_force[..ne];
         let damped = self.damping_ratio > 0.0;
         let mut carry = Vector3::zeros();
+        let mut longest = 0.0f64;
         for e in 0..ne {
             let d = x[e + 1] - x[e];
             let l = d.norm();
+            if e > 0 && e + 1 < ne {
+                longest = longest.max(l);
+            }
             let stretch = l - rest[e];
             let mut fe = Vector3::zeros();
             if stretch > 0.0 {
@@ -269,6 +281,7 @@ impl Rope {
             carry = -fe;
         }
         f[ne] = base[ne] + carry;
+        self.longest_element = longest;
         if self.ei > 0.0 {
             let (lo, hi) = self.bend_range;
             for i in lo..hi {

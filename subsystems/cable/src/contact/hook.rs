@@ -68,6 +68,10 @@ pub struct HookContact {
     /// the pendant's box, [`HookContact::apply`] skips the elements.
     #[serde(default)]
     pub active: usize,
+    /// Elements with a stick spring set at the last evaluation (those
+    /// outside the head's reach now are released).
+    #[serde(default)]
+    pub stuck: Vec<usize>,
     /// This evaluation's contacts, for the dissipation once the rope has
     /// stepped ([`HookContact::dissipation`]).
     #[serde(skip)]
@@ -95,6 +99,7 @@ impl HookContact {
             state: vec![TangentialState::default(); elements * HEAD_CAPSULE_COUNT],
             elastic_before: 0.0,
             active: 0,
+            stuck: Vec::new(),
             records: Vec::new(),
         }
     }
@@ -131,16 +136,26 @@ impl HookContact {
         let mut active = 0;
         let mut weighted = Vector3::zeros();
         let mut by_region = [0.0; HEAD_CAPSULE_COUNT];
-        for e in 0..rope.elements() {
+        let previously_stuck = std::mem::take(&mut self.stuck);
+        let longest = rope.longest_element;
+        let skips = longest.is_finite() && longest > 0.0;
+        let reach = bound + self.radius + if skips { longest } else { 0.0 };
+        let elements = rope.elements();
+        let mut e = 0;
+        while e < elements {
             let (p0, p1) = (rope.x[e], rope.x[e + 1]);
-            let reach = bound + self.radius + (p1 - p0).norm();
-            if (p0 - centre).norm_squared() > reach * reach {
-                let slots = &mut self.state[e * HEAD_CAPSULE_COUNT..(e + 1) * HEAD_CAPSULE_COUNT];
-                if slots.iter().any(|x| *x != TangentialState::default()) {
-                    slots.fill(TangentialState::default());
-                }
+            let far = (p0 - centre).norm_squared();
+            let interior = skips && e > 0 && e + 1 < elements;
+            let reach_e = if interior { reach } else { bound + self.radius + (p1 - p0).norm() };
+            if far > reach_e * reach_e {
+                // Between the end elements node e + j lies within j interior
+                // elements' length of node e, so every element before
+                // e + ceil((d - reach) / longest) is out of reach too.
+                let ahead = if interior { ((far.sqrt() - reach) / longest).ceil() as usize } else { 1 };
+                e = if interior { (e + ahead.max(1)).min(elements - 1) } else { e + 1 };
                 continue;
             }
+            let mut stuck = false;
             for (k, &(a, b, r)) in caps.iter().enumerate() {
                 let slot = e * HEAD_CAPSULE_COUNT + k;
                 let (s, t, d) = segment_segment(&p0, &p1, &a, &b);
@@ -160,7 +175,9 @@ impl HookContact {
                 let mass = if head.mass.is_finite() { m_cable * head.mass / (m_cable + head.mass) } else { m_cable };
                 let point = ContactPoint { gap, normal, relative_velocity: v_cable - v_head, mass };
                 let c = self.law.evaluate(&point, dt, &mut self.state[slot]);
-                active += usize::from(self.state[slot] != TangentialState::default());
+                let set = self.state[slot] != TangentialState::default();
+                active += usize::from(set);
+                stuck |= set;
                 rope.force[e] += c.force * (1.0 - s);
                 rope.force[e + 1] += c.force * s;
                 out.force -= c.force;
@@ -170,6 +187,16 @@ impl HookContact {
                 by_region[k] += c.normal;
                 self.records.push(Record { element: e, s, force: c.force, head_velocity: v_head });
                 out.elastic_energy += c.elastic_energy;
+            }
+            if stuck {
+                self.stuck.push(e);
+            }
+            e += 1;
+        }
+        // Stick springs of elements that left the head's reach let go.
+        for e in previously_stuck {
+            if !self.stuck.contains(&e) {
+                self.state[e * HEAD_CAPSULE_COUNT..(e + 1) * HEAD_CAPSULE_COUNT].fill(TangentialState::default());
             }
         }
         self.active = active;
@@ -215,6 +242,55 @@ mod tests {
     use super::*;
     use tailhook_interfaces::contact_geometry::Capsule;
     use tailhook_mechanics::contact::NormalLaw;
+
+    /// Skipping runs of far elements (by the longest interior element) finds
+    /// the same contacts as testing every element: a 36 m, 720-element
+    /// pendant whose long end elements would defeat a bound on all elements,
+    /// pressed 2 mm by a capsule 5 m from its centre; the loads agree to the
+    /// bit.
+    #[test]
+    fn skipping_far_elements_finds_the_same_contacts() {
+        let radius = 0.0175;
+        let law = PenaltyContact {
+            normal: NormalLaw { stiffness: 1e8, thickness: 5e-3, thickness_factor: 1.0, damping_ratio: 0.1 },
+            friction: 0.2,
+            poisson_ratio: 0.3,
+            tension_cutoff: false,
+        };
+        let far = |x: f64| Capsule { a: [x, 50.0, 5.0], b: [x + 0.1, 50.0, 5.0], radius: 0.02 };
+        let z = -(0.025 + radius - 2e-3);
+        let geometry = HeadGeometry {
+            capsules: [Capsule { a: [-0.3, 5.0, z], b: [0.3, 5.0, z], radius: 0.025 }, far(0.0), far(1.0), far(2.0)],
+        };
+        let rope = || {
+            let mut x: Vec<Vector3<f64>> = (0..=720).map(|i| Vector3::new(0.0, -18.0 + 0.05 * i as f64, 0.0)).collect();
+            // Long lead elements at both ends, as the gear's payout makes them.
+            x[0].x -= 60.0;
+            x[720].x -= 60.0;
+            let mut r = Rope::through(x, 40e6, 4.4, 0.0, 5e3);
+            r.internal_forces();
+            r
+        };
+        let head = HeadPose {
+            r: Vector3::zeros(),
+            rot: Matrix3::identity(),
+            v: Vector3::new(1.0, 0.0, 0.0),
+            w: Vector3::zeros(),
+            mass: f64::INFINITY,
+        };
+        let (mut skipping, mut every) = (rope(), rope());
+        assert!(skipping.longest_element < 0.06, "interior elements only: {}", skipping.longest_element);
+        every.longest_element = f64::INFINITY;
+        let mut a = HookContact::new(law, geometry, radius, 720);
+        let mut b = HookContact::new(law, geometry, radius, 720);
+        for _ in 0..3 {
+            let (la, lb) = (a.apply(&mut skipping, &head, 1e-5), b.apply(&mut every, &head, 1e-5));
+            assert!(la.normal > 0.0);
+            assert_eq!((la.force, la.moment, la.normal), (lb.force, lb.moment, lb.normal));
+            assert_eq!(skipping.force, every.force);
+            assert_eq!(a.stuck, b.stuck);
+        }
+    }
 
     /// Regression (lip-and-groove corner): an element pressed into the
     /// corner of two capsules, one below it (2 mm deep) and one beside it
