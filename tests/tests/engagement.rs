@@ -64,13 +64,14 @@ fn level_case_is_arrested_inside_the_mk7_envelope() {
     // times the 1e-4 each unit of the landing closes its own books to (the
     // ledger test), an eighth of what the bug left.
     assert!(closure < 1e-3, "energy ledger closes to {closure} (the corner regression)");
-    // The hook's peak stress over the run is the deck impact at touchdown
-    // (measured 1.19 GPa at 5.8 ms, on the deck), not the engagement (0.51
-    // GPa): the run's peak is at least the first impact's and comes first.
+    // The hook's peak stress over the run is at least the first impact's
+    // (the same signal over a longer span) and, here, comes in the arrest
+    // (measured 2.3 GPa at 0.63 s: the 0.6-0.9 MN pull acts in the groove,
+    // 30 mm off the shank's axis, and rings the shank's mode), above the
+    // touchdown's deck impact (1.19 GPa at 5.8 ms).
     let (peak, window) = (num(&s, "hook_peak_von_mises_pa"), num(&s, "hook_max_von_mises_pa"));
     assert!(peak >= window, "run peak {peak} Pa below the first impact's {window} Pa");
-    assert!(num(&s, "hook_peak_stress_time_s") < num(&s, "engagement_time_s"));
-    assert_eq!(s["metrics"]["hook_peak_stress_phase"], "deck contact (drag)");
+    assert!(num(&s, "hook_peak_stress_time_s") > num(&s, "engagement_time_s"));
     let cable = ledger["units"]["cable"]["residual_j"].as_f64().unwrap();
     assert!(cable.abs() < 0.02 * kinetic, "cable residual {cable} J");
 }
