@@ -46,10 +46,14 @@ pub struct HeadGeometry {
 
 impl Default for HeadGeometry {
     /// An X-47B-class hook point [E, engineering estimate]: the head, a
-    /// 25 mm radius lip from the hook point reaching 100 mm forward (head
-    /// frame -z, the side that meets the pendant), nearly square to the
-    /// shank (20 mm towards the pivot: a lip leaning 60 mm back let the
-    /// engaged pendant go in the engagement scenario);
+    /// 25 mm radius lip from the hook point reaching 120 mm forward (head
+    /// frame -z, the side that meets the pendant; 3.4 pendant diameters),
+    /// nearly square to the shank (20 mm towards the pivot: a lip leaning
+    /// 60 mm back let the engaged pendant go in the engagement scenario).
+    /// Reaching 100 mm, the pendant met the lip's rounded end at 2 deg of
+    /// roll and with hook-fe, friction held it there and the rising head
+    /// rode over it (README, "The arrested landing": the catch turns on
+    /// 20 mm of the lip's shape, which the seed does not give);
     /// the groove (throat) behind it along the shank line, 20 mm radius,
     /// where a 17.5 mm radius pendant sits, held by the lip; then the 40 mm
     /// radius head-shank junction and the 45 mm radius shank tube.
@@ -62,7 +66,7 @@ impl Default for HeadGeometry {
         let cap = |a: [f64; 3], b: [f64; 3], radius: f64| Capsule { a, b, radius };
         Self {
             capsules: [
-                cap([0.0, 0.0, 0.0], [0.02, 0.0, -0.1], 0.025),
+                cap([0.0, 0.0, 0.0], [0.02, 0.0, -0.12], 0.025),
                 cap([0.03, 0.0, 0.0], [0.12, 0.0, 0.0], 0.02),
                 cap([0.12, 0.0, 0.0], [0.26, 0.0, 0.0], 0.04),
                 cap([0.26, 0.0, 0.0], [1.0, 0.0, 0.0], 0.045),

@@ -241,17 +241,26 @@ fn every_fidelity_combination_runs_through_the_first_impact() {
 
 /// The graded pendant the scenario uses (0.05 m within 4 m of the
 /// centreline, 0.1 m beyond) against the 0.05 m pendant throughout, the
-/// whole arrest: runout, mean deceleration, first-impact force, engine
-/// energy and peak pendant tension within 1 % (measured at most 0.4 %: the
-/// coarse parts carry tension waves and straight legs only).
+/// whole arrest: runout, mean deceleration, first-impact force and engine
+/// energy within 1 % (measured at most 0.2 %: the coarse parts carry
+/// tension waves and straight legs only); the peak pendant tension within
+/// 5 % (measured 0.4-4 % across head shapes): it is the crest of the
+/// tension waves running between the hook and the gear, 2 ms swings of
+/// 200 kN, and the mesh change at 4 m reflects a little of the shortest.
 #[test]
 fn graded_pendant_agrees_with_the_uniform_one() {
     let graded = run(&[]);
     let uniform = run(&[("units.cable.parameters.coarse_element_length", toml::Value::Float(0.0))]);
-    for k in ["runout_m", "mean_decel_g", "engagement_force_n", "energy_absorbed_engine_j", "peak_cable_tension_n"] {
+    for (k, bound) in [
+        ("runout_m", 0.01),
+        ("mean_decel_g", 0.01),
+        ("engagement_force_n", 0.01),
+        ("energy_absorbed_engine_j", 0.01),
+        ("peak_cable_tension_n", 0.05),
+    ] {
         let (g, u) = (num(&graded, k), num(&uniform, k));
         println!("{k}: graded {g}, uniform {u}");
-        assert!((g / u - 1.0).abs() < 0.01, "{k}: graded {g} vs uniform {u}");
+        assert!((g / u - 1.0).abs() < bound, "{k}: graded {g} vs uniform {u}");
     }
 }
 
@@ -297,4 +306,24 @@ fn first_impact_is_converged_in_coupling_and_mesh() {
         assert!((i / b - 1.0).abs() < 1e-3, "{key}: iterative {i} vs {b}");
         assert!((f / b - 1.0).abs() < 1e-2, "{key}: 25 mm pendant {f} vs {b}");
     }
+}
+
+/// The base fidelity of the issue (hook-fe, cable-fe, point tires) runs the
+/// whole arrest: the FE hook catches the pendant and the aircraft stops
+/// inside the MK7 envelope (within 104 m at a mean 1.8-2.5 g; measured
+/// 95.5 m, 2.23 g), its first-impact force within 25 % of hook-rigid's
+/// (measured 61.4 against 59.1 kN), and the ledger closes within the issue's
+/// 2 % (measured 0.73 %: the coupling with the FE head creates 79 kJ, 0.26 %
+/// of the kinetic energy, against hook-rigid's 64 J). Regression: with the
+/// lip reaching 100 mm the FE head rode over the pendant (runout 252 m).
+#[test]
+fn hook_fe_arrests_the_aircraft() {
+    let s = run(&[("units.hook.plugin", toml::Value::String("hook-fe".into()))]);
+    let (runout, mean) = (num(&s, "runout_m"), num(&s, "mean_decel_g"));
+    assert!(runout > 50.0 && runout <= 104.0, "runout {runout} m");
+    assert!((1.8..=2.5).contains(&mean), "mean deceleration {mean} g");
+    let f = num(&s, "engagement_force_n");
+    assert!((f / 59.1e3 - 1.0).abs() < 0.25, "first impact {f} N");
+    let closure = s["energy_ledger"]["closure"].as_f64().unwrap();
+    assert!(closure < 0.02, "energy ledger closes to {closure}");
 }
