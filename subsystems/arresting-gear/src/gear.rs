@@ -150,6 +150,24 @@ impl ArrestingGear {
         if x < 0.0 || x > self.params.ram_stroke { self.params.ram_stop_damping } else { 0.0 }
     }
 
+    /// The payout's stop at battery (u = 0: the pendant's terminal against
+    /// the deck sheave), with the ram stop's stiffness and damping. Without
+    /// it a payout released after an engagement that lost the pendant ran
+    /// on inwards at the retraction's speed once the purchase cable went
+    /// slack, and the pendant's lead element, of rest length lead + payout,
+    /// turned negative and blew up.
+    fn payout_stop_force(&self, u: f64) -> f64 {
+        if u < 0.0 { -self.params.ram_stop_stiffness * u } else { 0.0 }
+    }
+
+    fn payout_stop_energy(&self, u: f64) -> f64 {
+        if u < 0.0 { 0.5 * self.params.ram_stop_stiffness * u * u } else { 0.0 }
+    }
+
+    fn payout_stop_damping(&self, u: f64) -> f64 {
+        if u < 0.0 { self.params.ram_stop_damping } else { 0.0 }
+    }
+
     fn strain_energy(&self) -> f64 {
         let p = &self.params;
         (0..2)
@@ -160,6 +178,8 @@ impl ArrestingGear {
             })
             .sum::<f64>()
             + self.ram_stop_energy(self.x)
+            + self.payout_stop_energy(self.u[0])
+            + self.payout_stop_energy(self.u[1])
     }
 
     fn forces(&self) -> Forces {
@@ -185,7 +205,7 @@ impl ArrestingGear {
         let g_sum = 1.0 + 2.0 + r.ratio + 1.0;
         let x_max = p.ram_stroke * 1.01;
         let rows = [
-            k * g_sum / r.payout_mass,
+            (k * g_sum + p.ram_stop_stiffness) / r.payout_mass,
             (k * r.damper_sheave.max() * g_sum + p.sheave_damper.max_stiffness()) / p.sheave_damper.mass,
             (k * r.anchor.max() * g_sum + p.anchor_damper.max_stiffness()) / p.anchor_damper.mass,
             (2.0 * k * r.crosshead.max() * g_sum + p.ram_stop_stiffness + self.engine.gas_stiffness(x_max))
@@ -236,9 +256,15 @@ impl ArrestingGear {
         self.vx = vx1;
         for i in 0..2 {
             let t = f.tension[i];
-            // Payout: pulled out by the pendant, held back by the purchase cable.
-            let vu1 = self.vu[i] + h * (pull[i] - t) / r.payout_mass;
-            self.work_in += pull[i] * mean(self.vu[i], vu1) * h;
+            // Payout: pulled out by the pendant, held back by the purchase
+            // cable and, at battery, by its stop (damping implicit).
+            let m_u = r.payout_mass;
+            let q_u = pull[i] - t + self.payout_stop_force(self.u[i]);
+            let cu = self.payout_stop_damping(self.u[i]);
+            let vu1 = implicit_velocity(m_u, m_u * self.vu[i] + h * q_u, h * cu, 0.0);
+            let vbar = mean(self.vu[i], vu1);
+            self.work_in += pull[i] * vbar * h;
+            self.damper_dissipated += cu * vu1 * vbar * h;
             self.vu[i] = vu1;
             // Damper sheave.
             let sd = &p.sheave_damper;
@@ -300,7 +326,8 @@ impl ArrestingGear {
             kinetic += 0.5 * r.payout_mass * self.vu[i] * self.vu[i]
                 + 0.5 * p.sheave_damper.mass * self.vd[i] * self.vd[i]
                 + 0.5 * p.anchor_damper.mass * self.va[i] * self.va[i];
-            shadow += -f.tension[i] * self.vu[i] + f.qd[i] * self.vd[i] + f.qa[i] * self.va[i];
+            let qu = -f.tension[i] + self.payout_stop_force(self.u[i]);
+            shadow += qu * self.vu[i] + f.qd[i] * self.vd[i] + f.qa[i] * self.va[i];
         }
         EnergyLedger {
             work_in: self.work_in,

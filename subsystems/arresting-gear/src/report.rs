@@ -26,7 +26,8 @@ pub struct EnergyLedger {
     pub gas: f64,
     /// Dissipated in the valve orifice and the ram stop damping.
     pub engine_dissipated: f64,
-    /// Dissipated in the damper sheaves and the anchor dampers (and their stops).
+    /// Dissipated in the damper sheaves and the anchor dampers (and their
+    /// stops) and in the payouts' stops at battery.
     pub damper_dissipated: f64,
     /// Dissipated by sheave friction.
     pub friction_dissipated: f64,

@@ -33,7 +33,10 @@ fn pushing_the_payout_in_leaves_the_gear_unloaded() {
         assert_eq!(r.purchase_tension, [0.0, 0.0]);
     }
     let r = gear.report();
-    assert!(gear.payout()[0] < -1.0, "payout {:?}", gear.payout());
+    // The payout stops at battery (its stop: the pendant's terminal at the
+    // deck sheave): 20 kN on the 1e9 N/m stop is 20 um.
+    let u = gear.payout();
+    assert!(u[0] < 0.0 && u[0] > -1e-4 && u[1] > -1e-4, "payout {u:?}");
     // Nothing behind the slack cable moved.
     assert_eq!(r.ram_stroke, rest.ram_stroke);
     assert_eq!(r.sheave_damper_stroke, rest.sheave_damper_stroke);
