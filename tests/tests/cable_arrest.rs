@@ -79,3 +79,31 @@ fn point_mass_arrest_stops_within_the_mk7_rating_with_the_ledger_closed() {
     let coupling = s["coupling_energy_error_j"].as_f64().unwrap();
     assert!(coupling.abs() < 1e-3 * supplied, "coupling energy error {coupling} J");
 }
+
+/// A pendant ten times past its breaking strength stops the run (the model
+/// cannot speak for it; a blown-up pendant used to run on to 3e10 N and
+/// report it as a peak): with the strength set to 20 kN the 16.5 t arrest
+/// passes 200 kN within 0.05 s. Exit status 1, summary.json `failed`, the
+/// message names the unit and the parameter, and the recording up to then
+/// is kept.
+#[test]
+fn a_pendant_ten_times_past_its_strength_stops_the_run() {
+    let out = tempfile::tempdir().unwrap();
+    let scenario = workspace_root().join("scenarios/validation/arrest_point_mass.toml");
+    let status = Command::new(binary())
+        .args(["--quiet", "run"])
+        .arg(&scenario)
+        .args(["--set", "cable.breaking_strength=2e4", "--set", "master.stop_time=0.3", "--out"])
+        .arg(out.path())
+        .status()
+        .expect("tailhook runs");
+    assert_eq!(status.code(), Some(1));
+    let s: Value = serde_json::from_str(&std::fs::read_to_string(out.path().join("summary.json")).unwrap()).unwrap();
+    assert_eq!(s["status"], "failed");
+    assert_eq!(s["failure"]["unit"], "cable");
+    let message = s["failure"]["message"].as_str().unwrap();
+    assert!(message.contains("breaking_strength = 20000 N"), "{message}");
+    assert!(s["failure"]["time"].as_f64().unwrap() < 0.05, "{}", s["failure"]);
+    let messages = tailhook_tests::read_mcap(&out.path().join("recording.mcap"));
+    assert!(!messages.is_empty(), "the recording up to the failure is a readable MCAP");
+}

@@ -24,6 +24,10 @@ use tailhook_interfaces::{RealRef, StepIo, Unit, UnitError, UnitInfo, Values, Va
 /// Speed below which the hooked body counts as stopped, m/s.
 const STOP_SPEED: f64 = 0.0;
 
+/// Pendant tension, in breaking strengths, past which a run stops as
+/// unstable, 1 (the arrests here peak at 0.8-1.0).
+const BLOW_UP_FACTOR: f64 = 10.0;
+
 /// Engagement and stop bookkeeping (from the head's kinematics).
 #[derive(Debug, Clone, Copy, Default, Serialize, Deserialize)]
 struct Arrest {
@@ -174,6 +178,20 @@ impl CableCore {
         }
         if !self.pendant.rope.x.iter().all(|x| x.iter().all(|c| c.is_finite())) {
             return Err(UnitError::new(format!("cable: non-finite node position at t = {} (unstable)", io.t + h)));
+        }
+        // A pendant at ten times its breaking strength is no arrest the
+        // model can speak for (the rope parts at one); stop while the
+        // recording still shows how it got there.
+        let peak = self.pendant.rope.tension.iter().copied().fold(0.0, f64::max);
+        let limit = BLOW_UP_FACTOR * self.pendant.params.breaking_strength;
+        if peak > limit {
+            return Err(UnitError::new(format!(
+                "cable: pendant tension {peak:.3e} N at t = {} exceeds {BLOW_UP_FACTOR} times the breaking strength \
+                 (parameter breaking_strength = {} N): far past parting, so the model has gone unstable or the \
+                 strength is set far too low",
+                io.t + h,
+                self.pendant.params.breaking_strength
+            )));
         }
         self.substeps = n;
         self.last_head_force = sum.head.force;
