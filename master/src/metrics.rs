@@ -174,16 +174,21 @@ impl Metrics {
                 kind,
                 MetricKind::MaxWithin | MetricKind::TimeOfMaxWithin | MetricKind::MeanWithin | MetricKind::MaxDropRate
             );
-            let window = match (windowed, window) {
-                (true, Some(w)) if w.is_finite() && *w > 0.0 => *w,
-                (true, _) => return Err(err("window", "this kind needs a window > 0 (s)".into())),
-                (false, Some(_)) => {
+            let window = match (windowed, kind, window) {
+                (true, _, Some(w)) | (false, MetricKind::DescentAfter, Some(w)) if w.is_finite() && *w > 0.0 => *w,
+                (true, _, _) => return Err(err("window", "this kind needs a window > 0 (s)".into())),
+                (false, MetricKind::DescentAfter, Some(_)) => {
+                    return Err(err("window", "expected a window > 0 (s), or none for the whole run".into()));
+                }
+                (false, _, Some(_)) => {
                     return Err(err(
                         "window",
-                        "only max-within, time-of-max-within, mean-within and max-drop-rate take a window".into(),
+                        "only max-within, time-of-max-within, mean-within, max-drop-rate and descent-after take a \
+                         window"
+                            .into(),
                     ));
                 }
-                (false, None) => 0.0,
+                (false, _, None) => 0.0,
             };
             let average = match (kind, average) {
                 (MetricKind::MaxWithin | MetricKind::TimeOfMaxWithin, Some(a)) if a.is_finite() && *a >= 0.0 => *a,
@@ -402,11 +407,13 @@ impl Metrics {
                 MetricKind::DescentAfter => {
                     if m.start.is_none() && m.when.iter().any(|&s| out(s) > m.threshold) {
                         m.start = Some(x);
+                        m.trigger = Some(t);
                         m.value = x;
                         m.time = t;
                         m.seen = true;
                     }
-                    if m.start.is_some() && x < m.value {
+                    let open = m.window == 0.0 || m.trigger.is_some_and(|t0| t <= t0 + m.window);
+                    if m.start.is_some() && open && x < m.value {
                         m.value = x;
                         m.time = t;
                     }

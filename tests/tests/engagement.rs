@@ -118,21 +118,39 @@ fn engagement_force_is_the_transverse_impact_of_the_pendant() {
 }
 
 /// Seed 4.2: at d = 10 m the main wheels roll over the pendant before the
-/// hook reaches it; seed 4.3: rolled 8 deg right wing down at d = 4 m, one
-/// wheel (the right main) touches it and nothing rolls over. 0.4 s each:
-/// the wheels cross the pendant within 0.2 s.
+/// hook reaches it. Seed 4.3: rolled right wing down, only the right main
+/// (the lower) interacts at 8 deg, d = 4 m, and at d = 8 m, 4 deg the right
+/// main rolls over the pendant while the left only touches it (one-sided).
+/// The rolled runs start as sweep_roll.toml does (the right main 5 mm above
+/// the deck, the hook point's free flight meeting the deck d before the
+/// pendant). At 8 deg the paper's right main touches; here it rolls over:
+/// with the clean start it is on the deck 1.9 m before the pendant. (With
+/// the right main started 163 mm into the deck, this test saw a touch.)
+/// 0.4 s each: the wheels cross the pendant within 0.2 s.
 #[test]
 fn tire_cable_cases_of_the_seed() {
     let label =
         |s: &serde_json::Value, w: &str| s["metrics"][format!("{w}_cable_interaction")].as_str().unwrap().to_string();
+    let labels = |s: &serde_json::Value| -> Vec<String> {
+        ["tire_nlg", "tire_mlg_left", "tire_mlg_right"].iter().map(|w| label(s, w)).collect()
+    };
     let short = ("master.stop_time", toml::Value::Float(0.4));
     let d10 = run(&[short.clone(), ("units.uav.parameters.x0", toml::Value::Float(-10.0))]);
     assert_eq!(label(&d10, "tire_mlg_left"), "rollover");
     assert_eq!(label(&d10, "tire_mlg_right"), "rollover");
-    let rolled = run(&[short, ("units.uav.parameters.roll", toml::Value::Float(0.139626))]);
-    let labels: Vec<String> =
-        ["tire_nlg", "tire_mlg_left", "tire_mlg_right"].iter().map(|w| label(&rolled, w)).collect();
-    assert_eq!(labels, ["none", "none", "touch"], "{labels:?}");
+    let rolled = |roll: f64, height: f64, x0: f64| {
+        run(&[
+            short.clone(),
+            ("units.uav.parameters.roll", toml::Value::Float(roll)),
+            ("units.uav.parameters.touchdown_height", toml::Value::Float(height)),
+            ("units.uav.parameters.x0", toml::Value::Float(x0)),
+        ])
+    };
+    let r8 = labels(&rolled(0.139626, 0.203454, -6.24605));
+    assert_eq!(&r8[..2], ["none", "none"], "{r8:?}");
+    assert_ne!(r8[2], "none", "{r8:?}");
+    let d8r4 = labels(&rolled(0.069813, 0.059372, -8.32496));
+    assert_eq!(d8r4, ["none", "touch", "rollover"], "{d8r4:?}");
 }
 
 /// Seed 4.2's d = 10 m rollover with FE main tires, whose tread now takes
@@ -326,4 +344,64 @@ fn hook_fe_arrests_the_aircraft() {
     assert!((f / 59.1e3 - 1.0).abs() < 0.25, "first impact {f} N");
     let closure = s["energy_ledger"]["closure"].as_f64().unwrap();
     assert!(closure < 0.02, "energy ledger closes to {closure}");
+}
+
+/// Regression (rolled starts): the roll sweep placed the hook point 5 mm
+/// above the deck whatever the roll, so from 4 deg on the lower main wheel
+/// started 19 / 92 / 163 mm into the deck, and the 8 deg "touch" came from
+/// a tire released from 163 mm of deflection. Every run of both shipped
+/// sweeps now starts with all three tires clear of the deck (deflection 0
+/// at t = 0, from the first recorded sample).
+#[test]
+fn shipped_sweeps_start_with_every_tire_clear_of_the_deck() {
+    ensure_plugins();
+    for file in ["scenarios/paper/sweep_roll.toml", "scenarios/paper/sweep_touchdown.toml"] {
+        let sweep = tailhook_master::sweep::Sweep::load(&workspace_root().join(file)).unwrap();
+        for run in &sweep.runs {
+            let mut edits = sweep.edits(run);
+            for (k, v) in [("master.stop_time", 1e-4), ("master.record_every", 1e-4)] {
+                edits.push((key_path(k).unwrap(), toml::Value::Float(v)));
+            }
+            let scenario = load_with(&sweep.scenario, &edits).unwrap();
+            let d = tempfile::tempdir().unwrap();
+            let opts = tailhook_master::RunOptions { out_dir: d.path().to_path_buf(), csv: true, ..Default::default() };
+            let out = tailhook_master::run(&scenario, &opts).unwrap();
+            assert!(out.failure.is_none(), "{file} run {}: {:?}", run.index, out.failure);
+            let text = std::fs::read_to_string(d.path().join("recording.csv")).unwrap();
+            let mut lines = text.lines();
+            let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+            let first: Vec<f64> = lines.next().unwrap().split(',').map(|x| x.parse().unwrap()).collect();
+            for tire in ["tire_nlg", "tire_mlg_left", "tire_mlg_right"] {
+                let column = format!("{tire}.deflection [m]");
+                let k = header.iter().position(|h| *h == column).unwrap_or_else(|| panic!("{column}"));
+                assert_eq!(first[k], 0.0, "{file} run {}: {tire} starts {} m into the deck", run.index, first[k]);
+            }
+        }
+    }
+}
+
+/// Seed fig. 16 in the arrested landing: over the roll sweep's runs at
+/// d = 4 m (roll 0-8 deg, clean starts), the centre of gravity descends
+/// further from first tire contact the larger the roll (measured 0.454 /
+/// 0.522 / 0.574 / 0.630 / 0.657 m; the landing sweep without the hook:
+/// 0.449-0.660 m). 0.4 s each: the descent is over within 0.3 s.
+#[test]
+fn roll_sweep_cg_descent_grows_with_roll() {
+    ensure_plugins();
+    let sweep = tailhook_master::sweep::Sweep::load(&workspace_root().join("scenarios/paper/sweep_roll.toml")).unwrap();
+    let mut descents = Vec::new();
+    for run in sweep.runs.iter().take(5) {
+        let mut edits = sweep.edits(run);
+        edits.push((key_path("master.stop_time").unwrap(), toml::Value::Float(0.4)));
+        let scenario = load_with(&sweep.scenario, &edits).unwrap();
+        let d = tempfile::tempdir().unwrap();
+        let out = tailhook_master::run(
+            &scenario,
+            &tailhook_master::RunOptions { out_dir: d.path().to_path_buf(), ..Default::default() },
+        )
+        .unwrap();
+        descents.push(num(&out.summary, "cg_descent_m"));
+    }
+    println!("CG descent at roll 0, 2, 4, 6, 8 deg: {descents:?} m");
+    assert!(descents.windows(2).all(|w| w[1] > w[0]), "CG descent must grow with roll: {descents:?}");
 }

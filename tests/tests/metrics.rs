@@ -73,6 +73,21 @@ window = 1.0
 average = 0.1
 
 [[metrics]]
+name = "descent_from_5_m_m"
+kind = "descent-after"
+signal = "mass.body.r[3]"
+when = ["mass.body.r[3]"]
+threshold = 5.0
+
+[[metrics]]
+name = "descent_from_5_m_within_half_s_m"
+kind = "descent-after"
+signal = "mass.body.r[3]"
+when = ["mass.body.r[3]"]
+threshold = 5.0
+window = 0.5
+
+[[metrics]]
 name = "time_at_3_m_s"
 kind = "first-time-above"
 signal = "mass.body.r[3]"
@@ -110,6 +125,14 @@ at_metric = "time_at_3_m_s"
     // mean is the apex minus g (0.1)^2 / 24 (the mean of g tau^2 / 2 over
     // |tau| < 0.05): a sample mean of 100 steps, exact to O(step^2) = 1e-6,
     // and the window's position on the grid adds at most g h^2 / 8.
+    // r first exceeds 5 m at t5 on the way up; from there it rises to the
+    // apex and falls, so the descent is r(t5) - r(end): over the whole run
+    // to 1.5 s, and within the 0.5 s window to t5 + 0.5. Both within the
+    // grid's step in r (|v| h below 5 mm).
+    let r = |t: f64| 10.0 * t - 0.5 * G * t * t;
+    let t5 = (10.0 - (100.0 - 2.0 * G * 5.0f64).sqrt()) / G;
+    assert!((get("descent_from_5_m_m") - (5.0 - r(1.5))).abs() < 5e-3, "{m}");
+    assert!((get("descent_from_5_m_within_half_s_m") - (5.0 - r(t5 + 0.5))).abs() < 5e-3, "{m}");
     let apex = 100.0 / (2.0 * G) - G * 0.01 / 24.0;
     assert!(
         (get("averaged_height_after_3_m_m") - apex).abs() < 2e-5,

@@ -426,8 +426,9 @@ pub struct MetricSpec {
     /// For `label`: the names of the codes 1, 2, ... of the signal.
     #[serde(default)]
     pub labels: Option<Vec<String>>,
-    /// For `max-within` and `mean-within`: the window after the trigger; for `max-drop-rate`:
-    /// the averaging window, s.
+    /// For `max-within` and `mean-within` (and, optional, `descent-after`):
+    /// the window after the trigger; for `max-drop-rate`: the averaging
+    /// window, s.
     #[serde(default)]
     pub window: Option<f64>,
     /// For `max-within`: take the maximum of the signal's moving mean over
@@ -466,8 +467,9 @@ pub enum MetricKind {
     /// First time the signal exceeds `threshold`, s (absent if it never does).
     FirstTimeAbove,
     /// The signal's value at the first instant one of the `when` signals
-    /// exceeds `threshold`, minus its smallest value from then on (e.g. the
-    /// centre-of-gravity descent from first tire contact).
+    /// exceeds `threshold`, minus its smallest value from then on, or within
+    /// `window` s of that instant if one is given (e.g. the centre-of-gravity
+    /// descent from first tire contact).
     DescentAfter,
     /// Every local maximum of the signal above `threshold` (from `from_time`
     /// on), as a list in time order: rebound apexes.
