@@ -332,8 +332,11 @@ fn first_impact_is_converged_in_coupling_and_mesh() {
 /// 95.5 m, 2.23 g), its first-impact force within 25 % of hook-rigid's
 /// (measured 61.4 against 59.1 kN), and the ledger closes within the issue's
 /// 2 % (measured 0.73 %: the coupling with the FE head creates 79 kJ, 0.26 %
-/// of the kinetic energy, against hook-rigid's 64 J). Regression: with the
+/// of the kinetic energy, against hook-rigid's 72 J). Regression: with the
 /// lip reaching 100 mm the FE head rode over the pendant (runout 252 m).
+/// This holds at the shipped 0.1 ms macro step only: the exchange with the
+/// FE head is not converged in the step (README: at 0.05 ms both units'
+/// books open by 1.2-1.5 MJ), so this is a regression check, not a proof.
 #[test]
 fn hook_fe_arrests_the_aircraft() {
     let s = run(&[("units.hook.plugin", toml::Value::String("hook-fe".into()))]);
