@@ -8,8 +8,8 @@
 //! whole workspace.
 
 use serde_json::Value;
-use std::path::PathBuf;
-use std::process::Command;
+use std::path::{Path, PathBuf};
+use std::process::{Command, ExitStatus};
 use tailhook_tests::{profile_dir, workspace_root};
 
 /// Builds the cable, point-mass and master packages in this test's profile
@@ -28,6 +28,23 @@ fn binary() -> PathBuf {
     dir.join(format!("tailhook{}", std::env::consts::EXE_SUFFIX))
 }
 
+/// `tailhook run` of the point-mass arrest into `out` with `extra` arguments.
+fn run_arrest(out: &Path, extra: &[&str]) -> ExitStatus {
+    let scenario = workspace_root().join("scenarios/validation/arrest_point_mass.toml");
+    Command::new(binary())
+        .args(["--quiet", "run"])
+        .arg(&scenario)
+        .args(extra)
+        .arg("--out")
+        .arg(out)
+        .status()
+        .expect("tailhook runs")
+}
+
+fn summary(out: &Path) -> Value {
+    serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap()
+}
+
 fn metric(s: &Value, name: &str) -> f64 {
     s["metrics"][name].as_f64().unwrap_or_else(|| panic!("summary.json has no metric {name}: {}", s["metrics"]))
 }
@@ -35,16 +52,8 @@ fn metric(s: &Value, name: &str) -> f64 {
 #[test]
 fn point_mass_arrest_stops_within_the_mk7_rating_with_the_ledger_closed() {
     let out = tempfile::tempdir().unwrap();
-    let scenario = workspace_root().join("scenarios/validation/arrest_point_mass.toml");
-    let status = Command::new(binary())
-        .args(["--quiet", "run"])
-        .arg(&scenario)
-        .arg("--out")
-        .arg(out.path())
-        .status()
-        .expect("tailhook runs");
-    assert!(status.success(), "the arrest run failed");
-    let s: Value = serde_json::from_str(&std::fs::read_to_string(out.path().join("summary.json")).unwrap()).unwrap();
+    assert!(run_arrest(out.path(), &[]).success(), "the arrest run failed");
+    let s = summary(out.path());
     let m = |n: &str| metric(&s, n);
     println!("{:#}", s["metrics"]);
     // MK7 rating: stopped within 344 ft (104 m).
@@ -89,16 +98,9 @@ fn point_mass_arrest_stops_within_the_mk7_rating_with_the_ledger_closed() {
 #[test]
 fn a_pendant_ten_times_past_its_strength_stops_the_run() {
     let out = tempfile::tempdir().unwrap();
-    let scenario = workspace_root().join("scenarios/validation/arrest_point_mass.toml");
-    let status = Command::new(binary())
-        .args(["--quiet", "run"])
-        .arg(&scenario)
-        .args(["--set", "cable.breaking_strength=2e4", "--set", "master.stop_time=0.3", "--out"])
-        .arg(out.path())
-        .status()
-        .expect("tailhook runs");
+    let status = run_arrest(out.path(), &["--set", "cable.breaking_strength=2e4", "--set", "master.stop_time=0.3"]);
     assert_eq!(status.code(), Some(1));
-    let s: Value = serde_json::from_str(&std::fs::read_to_string(out.path().join("summary.json")).unwrap()).unwrap();
+    let s = summary(out.path());
     assert_eq!(s["status"], "failed");
     assert_eq!(s["failure"]["unit"], "cable");
     let message = s["failure"]["message"].as_str().unwrap();

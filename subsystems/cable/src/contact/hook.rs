@@ -64,12 +64,10 @@ pub struct HookContact {
     /// The contact's elastic energy at the previous evaluation, J.
     #[serde(default)]
     pub elastic_before: f64,
-    /// Elements whose stick spring is set: with none and the head clear of
-    /// the pendant's box, [`HookContact::apply`] skips the elements.
-    #[serde(default)]
-    pub active: usize,
     /// Elements with a stick spring set at the last evaluation (those
-    /// outside the head's reach now are released).
+    /// outside the head's reach now are released; with none and the head
+    /// clear of the pendant's box, [`HookContact::apply`] skips the
+    /// elements).
     #[serde(default)]
     pub stuck: Vec<usize>,
     /// This evaluation's contacts, for the dissipation once the rope has
@@ -98,7 +96,6 @@ impl HookContact {
             radius,
             state: vec![TangentialState::default(); elements * HEAD_CAPSULE_COUNT],
             elastic_before: 0.0,
-            active: 0,
             stuck: Vec::new(),
             records: Vec::new(),
         }
@@ -130,10 +127,9 @@ impl HookContact {
         let mut out = HeadLoad::default();
         self.records.clear();
         // Broad phase: every element lies inside the box of the nodes.
-        if self.active == 0 && !crate::rope::sphere_meets_box(&centre, bound + self.radius, &rope.bounds) {
+        if self.stuck.is_empty() && !crate::rope::sphere_meets_box(&centre, bound + self.radius, &rope.bounds) {
             return out;
         }
-        let mut active = 0;
         let mut weighted = Vector3::zeros();
         let mut by_region = [0.0; HEAD_CAPSULE_COUNT];
         let previously_stuck = std::mem::take(&mut self.stuck);
@@ -175,9 +171,7 @@ impl HookContact {
                 let mass = if head.mass.is_finite() { m_cable * head.mass / (m_cable + head.mass) } else { m_cable };
                 let point = ContactPoint { gap, normal, relative_velocity: v_cable - v_head, mass };
                 let c = self.law.evaluate(&point, dt, &mut self.state[slot]);
-                let set = self.state[slot] != TangentialState::default();
-                active += usize::from(set);
-                stuck |= set;
+                stuck |= self.state[slot] != TangentialState::default();
                 rope.force[e] += c.force * (1.0 - s);
                 rope.force[e + 1] += c.force * s;
                 out.force -= c.force;
@@ -199,7 +193,6 @@ impl HookContact {
                 self.state[e * HEAD_CAPSULE_COUNT..(e + 1) * HEAD_CAPSULE_COUNT].fill(TangentialState::default());
             }
         }
-        self.active = active;
         if out.normal > 0.0 {
             out.point_head = head.rot.transpose() * (weighted / out.normal);
             out.region = (0..HEAD_CAPSULE_COUNT).max_by(|&i, &j| by_region[i].total_cmp(&by_region[j]));
@@ -243,6 +236,21 @@ mod tests {
     use tailhook_interfaces::contact_geometry::Capsule;
     use tailhook_mechanics::contact::NormalLaw;
 
+    /// The hook contact's default law (k 1e8 N/m, xi 0.1, mu 0.2).
+    fn law() -> PenaltyContact {
+        PenaltyContact {
+            normal: NormalLaw { stiffness: 1e8, thickness: 5e-3, thickness_factor: 1.0, damping_ratio: 0.1 },
+            friction: 0.2,
+            poisson_ratio: 0.3,
+            tension_cutoff: false,
+        }
+    }
+
+    /// A head of prescribed motion at the origin, unrotated, moving at `v`.
+    fn head_at_origin(v: Vector3<f64>) -> HeadPose {
+        HeadPose { r: Vector3::zeros(), rot: Matrix3::identity(), v, w: Vector3::zeros(), mass: f64::INFINITY }
+    }
+
     /// Skipping runs of far elements (by the longest interior element) finds
     /// the same contacts as testing every element: a 36 m, 720-element
     /// pendant whose long end elements would defeat a bound on all elements,
@@ -251,12 +259,7 @@ mod tests {
     #[test]
     fn skipping_far_elements_finds_the_same_contacts() {
         let radius = 0.0175;
-        let law = PenaltyContact {
-            normal: NormalLaw { stiffness: 1e8, thickness: 5e-3, thickness_factor: 1.0, damping_ratio: 0.1 },
-            friction: 0.2,
-            poisson_ratio: 0.3,
-            tension_cutoff: false,
-        };
+        let law = law();
         let far = |x: f64| Capsule { a: [x, 50.0, 5.0], b: [x + 0.1, 50.0, 5.0], radius: 0.02 };
         let z = -(0.025 + radius - 2e-3);
         let geometry = HeadGeometry {
@@ -271,13 +274,7 @@ mod tests {
             r.internal_forces();
             r
         };
-        let head = HeadPose {
-            r: Vector3::zeros(),
-            rot: Matrix3::identity(),
-            v: Vector3::new(1.0, 0.0, 0.0),
-            w: Vector3::zeros(),
-            mass: f64::INFINITY,
-        };
+        let head = head_at_origin(Vector3::new(1.0, 0.0, 0.0));
         let (mut skipping, mut every) = (rope(), rope());
         assert!(skipping.longest_element < 0.06, "interior elements only: {}", skipping.longest_element);
         every.longest_element = f64::INFINITY;
@@ -300,12 +297,7 @@ mod tests {
     #[test]
     fn corner_of_two_capsules_pushes_with_both() {
         let radius = 0.0175;
-        let law = PenaltyContact {
-            normal: NormalLaw { stiffness: 1e8, thickness: 5e-3, thickness_factor: 1.0, damping_ratio: 0.1 },
-            friction: 0.2,
-            poisson_ratio: 0.3,
-            tension_cutoff: false,
-        };
+        let law = law();
         let (below, beside) = (2e-3, 1e-3);
         let far = |x: f64| Capsule { a: [x, 5.0, 5.0], b: [x + 0.1, 5.0, 5.0], radius: 0.02 };
         let z = -(0.025 + radius - below);
@@ -321,13 +313,7 @@ mod tests {
         let mut rope =
             Rope::straight(Vector3::new(0.0, -0.15, 0.0), Vector3::new(0.0, 0.15, 0.0), 3, 40e6, 4.4, 0.0, 5e3);
         let mut contact = HookContact::new(law, geometry, radius, rope.elements());
-        let head = HeadPose {
-            r: Vector3::zeros(),
-            rot: Matrix3::identity(),
-            v: Vector3::zeros(),
-            w: Vector3::zeros(),
-            mass: f64::INFINITY,
-        };
+        let head = head_at_origin(Vector3::zeros());
         let load = contact.apply(&mut rope, &head, 1e-5);
         let k = |d: f64| law.normal.elastic_force(d);
         let expected = Vector3::new(-k(beside), 0.0, k(below));
