@@ -75,6 +75,11 @@ impl SpringDamper {
         f
     }
 
+    /// Tangent of `spring_force` at stroke s, N/m.
+    pub fn stiffness_at(&self, s: f64) -> f64 {
+        self.stiffness + if s < 0.0 || s > self.stroke { self.stop_stiffness } else { 0.0 }
+    }
+
     /// Potential energy of `spring_force`, J, zero at s = 0.
     pub fn potential(&self, s: f64) -> f64 {
         let mut u = self.preload * s + 0.5 * self.stiffness * s * s;

@@ -29,8 +29,10 @@ pub struct ArrestingGear {
     engine: Engine,
     cam: CamLaw,
     stable_step: f64,
-    /// Stretch offset so that every purchase cable is just taut at rest, m.
-    stretch_offset: f64,
+    /// Stretch offset of each purchase cable, m: the stretch it has at
+    /// battery (u = 0) is what carries its rest tension
+    /// ([`ArrestingGear::hold_at_rest`]; 0 N, just taut, by default).
+    stretch_offset: [f64; 2],
     /// Positions: payout u, damper sheave d, anchor a (per side), ram x, m.
     u: [f64; 2],
     d: [f64; 2],
@@ -88,7 +90,7 @@ impl ArrestingGear {
             engine,
             cam,
             stable_step: 0.0,
-            stretch_offset: 2.0 * d0 + reeving.ratio * x + a0,
+            stretch_offset: [2.0 * d0 + reeving.ratio * x + a0; 2],
             u: [0.0; 2],
             d: [d0; 2],
             a: [a0; 2],
@@ -127,7 +129,77 @@ impl ArrestingGear {
     }
 
     fn stretch(&self, i: usize) -> f64 {
-        self.u[i] - 2.0 * self.d[i] - self.reeving.ratio * self.x - self.a[i] + self.stretch_offset
+        self.u[i] - 2.0 * self.d[i] - self.reeving.ratio * self.x - self.a[i] + self.stretch_offset[i]
+    }
+
+    /// Puts the gear at battery holding `tension` (N, per deck sheave, >= 0)
+    /// in its purchase cables: the pendant's pretension, which the real
+    /// gear's retract system and anchor dampers keep on the cables between
+    /// arrests. The dampers and the ram take their equilibrium under it
+    /// (on their pre-loaded stops while the load is below the pre-load),
+    /// each purchase cable the stretch that carries it, and the payout,
+    /// velocities and ledger start from zero there.
+    ///
+    /// Why: built just taut, the bedding-in law (T = EA eps^2 / (2 eps_t)
+    /// below eps_t) carries almost nothing at small stretch, so a
+    /// pretensioned pendant paid its tension out through the sheaves: 16
+    /// mm of payout by 0.086 s and 50 mm by 0.3 s, the mid-span tension 0
+    /// from 26 ms, the pendant's centre sinking from 80 to 20 mm before the
+    /// hook arrived (regression test `a_pretensioned_pendant_holds_at_battery`).
+    pub fn hold_at_rest(&mut self, tension: [f64; 2]) {
+        let p = self.params;
+        let r = self.reeving;
+        let tension = tension.map(|t| if t.is_finite() { t.max(0.0) } else { 0.0 });
+        // Each member's conservative force balance at rest, by Newton on
+        // its piecewise-linear (dampers) or smooth (ram) law.
+        let balance = |load: f64, force: &dyn Fn(f64) -> f64, stiffness: &dyn Fn(f64) -> f64, mut s: f64| {
+            for _ in 0..60 {
+                let f = force(s) - load;
+                let k = stiffness(s);
+                if f.abs() <= 1e-9 * (1.0 + load.abs()) || k <= 0.0 {
+                    break;
+                }
+                s -= f / k;
+            }
+            s
+        };
+        let sd = p.sheave_damper;
+        let ad = p.anchor_damper;
+        for i in 0..2 {
+            let t = tension[i];
+            self.d[i] = balance(
+                r.damper_sheave.kinematic * t,
+                &|s| sd.spring_force(s),
+                &|s| sd.stiffness_at(s),
+                self.d[i],
+            );
+            self.a[i] = balance(r.anchor.kinematic * t, &|s| ad.spring_force(s), &|s| ad.stiffness_at(s), self.a[i]);
+        }
+        let engine = self.engine;
+        let outside = |x: f64| if x < 0.0 { x } else if x > p.ram_stroke { x - p.ram_stroke } else { 0.0 };
+        let stop = |x: f64| if outside(x) != 0.0 { p.ram_stop_stiffness } else { 0.0 };
+        self.x = balance(
+            r.crosshead.kinematic * (tension[0] + tension[1]),
+            &|x| engine.gas_force(x) + p.ram_stop_stiffness * outside(x),
+            &|x| engine.gas_stiffness(x) + stop(x),
+            self.x,
+        );
+        for i in 0..2 {
+            self.u[i] = 0.0;
+            self.stretch_offset[i] =
+                self.rope.stretch(tension[i]) + 2.0 * self.d[i] + r.ratio * self.x + self.a[i];
+        }
+        self.vu = [0.0; 2];
+        self.vd = [0.0; 2];
+        self.va = [0.0; 2];
+        self.vx = 0.0;
+        self.last_h = 0.0;
+        self.work_in = 0.0;
+        self.engine_dissipated = 0.0;
+        self.damper_dissipated = 0.0;
+        self.friction_dissipated = 0.0;
+        self.strain_rest = self.strain_energy();
+        self.gas_rest = self.engine.gas_energy(self.x);
     }
 
     fn ram_stop_force(&self, x: f64) -> f64 {

@@ -30,6 +30,14 @@ use tailhook_interfaces::contact_geometry::HeadGeometry;
 /// critical for the 7 m spans' fundamental (omega = pi c_t / s, about 15 rad/s).
 const SETTLE_DAMPING: f64 = 30.0;
 
+/// Relative error of the settled centre tension against `pretension` that
+/// ends the rest-length correction, 1 (a tenth of the 2 % the pendant must
+/// hold at rest).
+const PRETENSION_TOLERANCE: f64 = 2e-3;
+
+/// Most rest-length corrections after the first settling, 1.
+const PRETENSION_ITERATIONS: usize = 6;
+
 /// A gear error with its parameter named as this unit's (`gear.` prefix).
 fn gear_error(m: String) -> UnitError {
     UnitError::new(m.replacen("parameter \"", "parameter \"gear.", 1))
@@ -184,9 +192,68 @@ impl Pendant {
         ]
         .into_iter()
         .fold(0.0, f64::max);
-        unit.settle(p.settle_time);
+        unit.settle_to_pretension(p.settle_time);
+        let pulls = unit.end_pulls();
+        if let Some(g) = &mut unit.gear {
+            g.hold_at_rest(pulls);
+        }
         unit.ledger = Ledger { stored0: unit.stored().total(), ..Ledger::default() };
         Ok(unit)
+    }
+
+    /// Settles the pendant for `time` (s) and then, until the centre
+    /// element carries `pretension` within [`PRETENSION_TOLERANCE`],
+    /// scales every rest length and settles again for half the time (at
+    /// most [`PRETENSION_ITERATIONS`] rounds; the scale by the secant on
+    /// the measured centre tension, which converges where the strain
+    /// correction alone does not: a slacker pendant sags more between the
+    /// supports and takes back part of the length it was given, 7094 ->
+    /// 5795 -> 5357 -> 5174 N with the strain correction). Why: the rest
+    /// lengths are set for the straight start, and lying in its sags the
+    /// pendant stretches (5 kN asked, 7.09 kN settled); `pretension` is
+    /// the settled mid-span tension, what a deck crew sets and measures.
+    fn settle_to_pretension(&mut self, time: f64) {
+        if time <= 0.0 {
+            return;
+        }
+        self.settle(time);
+        let target = self.params.pretension;
+        let centre = self.rope.elements() / 2;
+        let rest0 = self.rope.rest.clone();
+        let ea = self.rope.ea;
+        let mut previous: Option<(f64, f64)> = None;
+        let mut scale = 1.0;
+        for round in 0..=PRETENSION_ITERATIONS {
+            self.rope.internal_forces();
+            let t = self.rope.tension[centre];
+            if (t - target).abs() <= PRETENSION_TOLERANCE * target.max(1.0) || round == PRETENSION_ITERATIONS {
+                break;
+            }
+            let next = match previous {
+                Some((s0, t0)) if (t - t0).abs() > 1e-9 * ea => scale - (t - target) * (scale - s0) / (t - t0),
+                _ => scale * (1.0 + t / ea) / (1.0 + target / ea),
+            };
+            previous = Some((scale, t));
+            scale = next;
+            for (e, r0) in rest0.iter().enumerate() {
+                self.rope.set_rest(e, r0 * scale);
+            }
+            self.settle(0.5 * time);
+        }
+        self.lead_rest0 = self.rope.rest[0];
+    }
+
+    /// The force conjugate to each payout with the pendant as it is, N:
+    /// -dU/du for the end element's U = EA (l - L)^2 / (2 L), L = L0 + u,
+    /// which is T (1 + eps / 2), the tension plus the strain energy the
+    /// paid-out cable carries per metre. With T alone the pendant's ledger
+    /// and the gear's differ by eps / 2 of the work (0.36 % over the
+    /// point-mass arrest). Needs [`Rope::internal_forces`] first.
+    fn end_pulls(&self) -> [f64; 2] {
+        let ea = self.rope.ea;
+        let conjugate = |t: f64| t * (1.0 + 0.5 * t / ea);
+        let last = self.rope.elements() - 1;
+        [conjugate(self.rope.tension[0]), conjugate(self.rope.tension[last])]
     }
 
     /// Dynamic relaxation onto the supports, ends held, no gear, s.
@@ -257,14 +324,7 @@ impl Pendant {
         }
         self.contact_elastic = elastic;
         let last = self.rope.elements() - 1;
-        // The pull is the force conjugate to the payout, -dU/du for the end
-        // element's U = EA (l - L)^2 / (2 L) with L = L0 + u: T (1 + eps / 2),
-        // the tension plus the strain energy the paid-out cable carries per
-        // metre. With T alone the pendant's ledger and the gear's differ by
-        // eps / 2 of the work (0.36 % over the point-mass arrest).
-        let ea = self.rope.ea;
-        let conjugate = |t: f64| t * (1.0 + 0.5 * t / ea);
-        let pull = [conjugate(self.rope.tension[0]), conjugate(self.rope.tension[last])];
+        let pull = self.end_pulls();
         self.ledger.dissipated_damping += self.rope.step(dt, self.params.mass_damping);
         self.ledger.dissipated_axial += self.rope.damper_power * dt;
         if head.is_none() {

@@ -150,3 +150,41 @@ fn the_cable_slaps_the_deck_and_rebounds() {
     assert!(rebound > 0.1 && lift > 0.01, "rebound {rebound} m/s, lift {lift} m");
     assert!(pendant.ledger.dissipated_deck > 0.0);
 }
+
+/// Issue 15, item 1 (regression: the gear used to start with its purchase
+/// cables just taut, and the pendant's pretension paid out through the
+/// sheaves: 16 mm by 0.086 s, 50 mm by 0.3 s, the centre tension 0 from 26
+/// ms). A pendant at rest with the MK7-3 gear on its ends: `pretension` is
+/// the settled centre tension (within the settling's 0.2 % at t = 0), and
+/// over 1 s it stays within 2 % of it with under 1 mm of payout at either
+/// sheave (the issue's bounds; measured figures printed).
+#[test]
+fn a_pretensioned_pendant_holds_at_battery() {
+    for pretension in [5e3, 20e3] {
+        let p = CableParams { pretension, ..CableParams::default() };
+        let mut pendant = Pendant::new(p, ArrestingGearParams::default(), HeadGeometry::default(), true, true).unwrap();
+        let centre = pendant.rope.elements() / 2;
+        let dt = pendant.stable_step();
+        let steps = (1.0 / dt).ceil() as usize;
+        let (mut worst_tension, mut worst_payout) = (0.0f64, 0.0f64);
+        let mut t0 = None;
+        for _ in 0..steps {
+            pendant.substep(dt, None, &[None, None, None]);
+            let t = pendant.rope.tension[centre];
+            t0.get_or_insert(t);
+            worst_tension = worst_tension.max((t / pretension - 1.0).abs());
+            let u = pendant.gear.as_ref().unwrap().payout();
+            worst_payout = worst_payout.max(u[0].abs()).max(u[1].abs());
+        }
+        println!(
+            "pretension {pretension} N: centre tension at start {:.1} N, largest deviation over 1 s {:.3} %, \
+             largest payout {:.4} mm",
+            t0.unwrap(),
+            100.0 * worst_tension,
+            1e3 * worst_payout
+        );
+        assert!((t0.unwrap() / pretension - 1.0).abs() < 2e-3 + 1e-4, "settled {} N", t0.unwrap());
+        assert!(worst_tension < 0.02, "centre tension off by {worst_tension}");
+        assert!(worst_payout < 1e-3, "payout {worst_payout} m");
+    }
+}
