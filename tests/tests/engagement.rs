@@ -102,7 +102,7 @@ fn transverse_impact_force(v: f64, ea: f64, m: f64, t0: f64) -> f64 {
 /// The engagement force (README: the mean hook-cable force from first
 /// contact until the tension wave returns from the deck sheaves, 11.9 ms)
 /// against the transverse-impact closed form for the pendant's EA 40 MN,
-/// 4.4 kg/m, 5 kN pretension at the head's mean forward speed over that
+/// 4.4 kg/m, 7 kN pretension (the default) at the head's mean forward speed over that
 /// window (the hook swings back as the cable pulls it, 57.5 -> 48.5 m/s at
 /// d = 4 m). The closed form is for a constant speed on a straight,
 /// unsupported string; the head slows through the window and the pendant
@@ -115,7 +115,7 @@ fn engagement_force_is_the_transverse_impact_of_the_pendant() {
     let s = run(&[("master.stop_time", toml::Value::Float(0.12))]);
     let force = num(&s, "engagement_force_n");
     let speed = num(&s, "engagement_hook_mean_speed_m_s");
-    let closed = transverse_impact_force(speed, 40e6, 4.4, 5e3);
+    let closed = transverse_impact_force(speed, 40e6, 4.4, 7e3);
     println!("engagement force {force} N at a mean {speed} m/s; closed form {closed} N");
     assert!((0.75..=1.05).contains(&(force / closed)), "{force} N vs closed form {closed} N");
     assert!(num(&s, "engagement_peak_force_n") > force);

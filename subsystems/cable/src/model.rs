@@ -16,6 +16,7 @@
 use crate::contact::deck::DeckContact;
 use crate::contact::hook::{HeadLoad, HeadPose, HookContact};
 use crate::contact::law;
+use crate::contact::throat::{Candidate, Throat};
 use crate::contact::tire::{TireContact, Wheel, WheelLoad};
 use crate::params::CableParams;
 use crate::rope::Rope;
@@ -98,6 +99,10 @@ pub struct Pendant {
     pub supports: Supports,
     pub deck: DeckContact,
     pub hook: HookContact,
+    /// The engaged hook's sliding contact (contact/throat.rs).
+    pub throat: Throat,
+    /// The penalty contact's hand-over candidate of the last sub-step.
+    candidate: Option<Candidate>,
     pub tires: [TireContact; 3],
     /// The arresting gear; `None` holds the ends (a test rig).
     pub gear: Option<ArrestingGear>,
@@ -174,6 +179,8 @@ impl Pendant {
             gear_params,
             deck: DeckContact::new(law(&p, &p.deck), p.deck_height, radius, n),
             hook: HookContact::new(law(&p, &p.hook), geometry, radius, rope.elements()),
+            throat: Throat::new(p.hook.friction, radius, p.gravity, p.throat_slide_speed),
+            candidate: None,
             tires: std::array::from_fn(|_| TireContact::new(law(&p, &p.tire), radius, n)),
             rope,
             supports,
@@ -302,13 +309,47 @@ impl Pendant {
     /// hook head and wheels as given, then the update.
     pub fn substep(&mut self, dt: f64, head: Option<&HeadPose>, wheels: &[Option<Wheel>; 3]) -> Loads {
         let mut loads = Loads::default();
+        // The throat first: it places the nodes riding on the hook and
+        // sets the spans' end elements before the forces are taken.
+        match head {
+            Some(h) if self.throat.engaged() => {
+                self.throat.update(&mut self.rope, h, &self.hook.geometry, dt);
+            }
+            Some(h) => {
+                if let Some(c) = self.candidate.take() {
+                    self.throat.try_engage(&mut self.rope, h, &self.hook.geometry, &c);
+                }
+            }
+            None => self.throat.release_in_place(&mut self.rope),
+        }
         self.rope.internal_forces();
+        let throat = match head {
+            Some(h) if self.throat.engaged() => Some(self.throat.load(&self.rope, h, dt)),
+            _ => None,
+        };
         let (ds, dd) = self.external_forces(dt);
         self.ledger.dissipated_supports += ds;
         self.ledger.dissipated_deck += dd;
         let mut elastic = self.deck.elastic_energy;
         if let Some(h) = head {
+            self.hook.skip = self.throat.elements();
             loads.head = self.hook.apply(&mut self.rope, h, dt);
+            if !self.throat.engaged() {
+                self.candidate = self.hook.throat_candidate(loads.head.force);
+            }
+            if let Some(t) = throat {
+                loads.head.point_head = if loads.head.normal > 0.0 {
+                    (loads.head.point_head * loads.head.normal + t.point_head * t.normal) / (loads.head.normal + t.normal)
+                } else {
+                    t.point_head
+                };
+                loads.head.force += t.force;
+                loads.head.moment += t.moment;
+                if t.normal >= loads.head.normal {
+                    loads.head.region = t.region;
+                }
+                loads.head.normal += t.normal;
+            }
             self.ledger.work_head -= (loads.head.force.dot(&h.v) + loads.head.moment.dot(&h.w)) * dt;
             elastic += loads.head.elastic_energy;
         }
@@ -347,7 +388,8 @@ impl Pendant {
     /// Energies stored now, J.
     pub fn stored(&self) -> Stored {
         Stored {
-            kinetic: self.rope.kinetic_energy(),
+            // With the nodes riding on the hook (their kinetic and m g z).
+            kinetic: self.rope.kinetic_energy() + self.throat.carried(),
             axial: self.rope.axial_energy(),
             bending: self.rope.bending_energy(),
             gravity: self.rope.gravity_energy(self.params.gravity),
@@ -365,6 +407,7 @@ impl Pendant {
             + l.dissipated_deck
             + l.dissipated_hook
             + l.dissipated_tires
+            + self.throat.dissipated
     }
 
     /// Work in minus (stored change + dissipation + work into the gear), J:

@@ -54,6 +54,12 @@ pub fn cable_fields() -> Vec<Field<CableParams>> {
         field!("hook_stiffness", "N/m", "hook-cable penalty stiffness per element", hook.stiffness),
         field!("hook_damping", "1", "hook-cable damping ratio (eq. 4)", hook.damping_ratio),
         field!("hook_friction", "1", "hook-cable friction coefficient", hook.friction),
+        field!(
+            "throat_slide_speed",
+            "m/s",
+            "fastest slide of the caught pendant over the hook (0: no sliding contact)",
+            throat_slide_speed
+        ),
         field!("tire_stiffness", "N/m", "tire-cable stiffness across the tire width", tire.stiffness),
         field!("tire_damping", "1", "tire-cable damping ratio (eq. 4)", tire.damping_ratio),
         field!("tire_friction", "1", "tire-cable friction coefficient", tire.friction),

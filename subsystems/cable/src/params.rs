@@ -11,8 +11,8 @@
 //! has bounced, and over most tires, which contradicts the paper's own tire
 //! rollover cases (fig. 15, 19); so the Navy range is used: supports hold the
 //! cable centre at 0.115 m (bottom 97.5 mm, top 132.5 mm), and the sag between
-//! supports (about 40 mm at the default pretension) keeps the bottom above
-//! 51 mm.
+//! supports (about 40 mm at the default 7 kN pretension, which is chosen
+//! for it) keeps the bottom above 51 mm.
 
 use serde::{Deserialize, Serialize};
 use tailhook_interfaces::UnitError;
@@ -77,10 +77,18 @@ pub struct CableParams {
     /// (E A_m d^2 / 16 = 7.5e3 N.m2), nearer the geometric mean (Aerospace
     /// 2024, 11(1) 20: bending stiffness falls as wires slip).
     pub bending_stiffness: f64,
-    /// Pretension at rest, N. Default 5e3 [E] (the anchor dampers take up
-    /// slack; not published).
+    /// Pretension at rest, N: the settled tension of the centre element,
+    /// which the gear holds at battery. Default 7e3 [E] by the Navy's
+    /// clearance (reference-parameters.md: the cable's bottom at least 2 in,
+    /// 51 mm, above the deck at its lowest point): on 7.2 m spans of 4.4
+    /// kg/m the sag is w s^2 / (8 T) = 280 N.m / T, and the supports hold
+    /// the centre at 0.115 m, so T >= 6.2 kN; 7 kN leaves 40 mm of sag
+    /// (bottom 56 mm). Not published; with 5 kN the bottom sat at 40 mm.
     pub pretension: f64,
-    /// Minimum breaking force, N (reported, not enforced). Default 7e5 [S].
+    /// Minimum breaking force, N (reported, not enforced). Default 912e3
+    /// [S]: the cross-deck pendant's 205,000 lbf (Air & Space Smithsonian,
+    /// 2015, reference-parameters.md), a figure for this rope in this use,
+    /// where the 650-800 kN before was generic 1-3/8 in wire rope.
     pub breaking_strength: f64,
     /// Support positions along y, m. Default -10.8, -3.6, 3.6, 10.8 [P]:
     /// four equidistant supports (seed 2.3.3) dividing the default 36 m
@@ -104,6 +112,14 @@ pub struct CableParams {
     /// Hook-cable contact. Default k 1e8 N/m [E] (0.1 m / dt^2 at 0.22 kg and
     /// 1.5e-5 s), xi 0.1 [E], mu 0.2 [S] (dynamic cable-sheave friction).
     pub hook: ContactParams,
+    /// Fastest slide of the caught pendant's centre over the hook's
+    /// surface, m/s (contact/throat.rs). Default 20 [E]: the cable's
+    /// centre cannot cross the lip faster than the hook moves across the
+    /// cable (1-9 m/s after the impact); 20 m/s lets the throat point
+    /// follow any pull within a millimetre per 50 us sub-step. 0: no
+    /// sliding contact, the penalty contact throughout (the first wave's
+    /// model, kept to compare against).
+    pub throat_slide_speed: f64,
     /// Tire-cable contact. Default k 2e6 N/m [E] (the tire's vertical
     /// stiffness, rated load over rated deflection, about 1.6e6), xi 0.3 [E],
     /// mu 0.5 [E] (rubber on steel rope).
@@ -142,14 +158,15 @@ impl Default for CableParams {
             mass_per_length: 4.4,
             diameter: 0.0349,
             bending_stiffness: 500.0,
-            pretension: 5e3,
-            breaking_strength: 7e5,
+            pretension: 7e3,
+            breaking_strength: 912e3,
             support_y: [-10.8, -3.6, 3.6, 10.8],
             support_height: 0.115,
             support_stiffness: 2e5,
             support_damping: 300.0,
             deck: ContactParams { stiffness: 1e7, damping_ratio: 0.2, friction: 0.3 },
             hook: ContactParams { stiffness: 1e8, damping_ratio: 0.1, friction: 0.2 },
+            throat_slide_speed: 20.0,
             tire: ContactParams { stiffness: 2e6, damping_ratio: 0.3, friction: 0.5 },
             contact_thickness: 5e-3,
             contact_thickness_factor: 1.0,
@@ -201,6 +218,7 @@ impl CableParams {
         self.deck.validate("deck")?;
         self.hook.validate("hook")?;
         self.tire.validate("tire")?;
+        non_negative("throat_slide_speed", self.throat_slide_speed, "a speed >= 0 in m/s (0: no sliding contact)")?;
         positive("contact_thickness", self.contact_thickness, "a positive thickness in m")?;
         if !(self.contact_thickness_factor.is_finite() && self.contact_thickness_factor > 2.0 / 3.0) {
             return Err(UnitError::parameter("contact_thickness_factor", self.contact_thickness_factor, "eps > 2/3"));

@@ -57,6 +57,7 @@ pub struct OutputPorts {
     pub hook_normal_force: RealRef,
     pub hook_contact: RealRef,
     pub hook_region: RealRef,
+    pub throat: ThroatPorts,
     pub deck_force: RealRef,
     pub support_force: Vec<RealRef>,
     pub runout: RealRef,
@@ -68,6 +69,16 @@ pub struct OutputPorts {
     pub substeps: RealRef,
     pub stable_step: RealRef,
     pub energy: EnergyPorts,
+}
+
+/// The engaged hook's sliding contact (contact/throat.rs).
+#[derive(Debug, Clone)]
+pub struct ThroatPorts {
+    pub engaged: RealRef,
+    pub slip: RealRef,
+    pub wrap_angle: RealRef,
+    pub tension: [RealRef; 2],
+    pub transfers: RealRef,
 }
 
 #[derive(Debug, Clone)]
@@ -84,6 +95,8 @@ pub struct EnergyPorts {
     pub dissipated_deck: RealRef,
     pub dissipated_hook: RealRef,
     pub dissipated_tires: RealRef,
+    pub dissipated_throat: RealRef,
+    pub created_throat: RealRef,
     pub work_head: RealRef,
     pub work_tires: [RealRef; 3],
     pub work_gear: RealRef,
@@ -171,6 +184,12 @@ fn declare_outputs(t: &mut VariableTable) -> OutputPorts {
         dissipated_deck: e(t, "dissipated_deck", "dissipated by cable-deck contact damping and friction"),
         dissipated_hook: e(t, "dissipated_hook", "dissipated by hook-cable contact damping and friction"),
         dissipated_tires: e(t, "dissipated_tires", "dissipated by tire-cable contact damping and friction"),
+        dissipated_throat: e(
+            t,
+            "dissipated_throat",
+            "net energy the engaged hook's sliding contact took out (slip friction, slide over the hook, node transfers; negative: created)",
+        ),
+        created_throat: e(t, "created_throat", "the most energy the sliding contact has put in so far: the lowest its net line has been (<= 0)"),
         work_head: e(t, "work_head", "work the hook head did on the cable unit (-integral f.v + m.w)"),
         work_tires: WHEELS.map(|w| e(t, &format!("work_{w}"), &format!("work {w} did on the cable unit"))),
         work_gear: e(t, "work_gear", "work the pendant did on the gear at the deck sheaves"),
@@ -211,6 +230,15 @@ fn declare_outputs(t: &mut VariableTable) -> OutputPorts {
         ),
         hook_contact: t.output("hook_contact", "1", "1 while the hook touches the cable, else 0"),
         hook_region: t.output("hook_region", "1", "capsule carrying most of the hook load (1-4, 0: none)"),
+        throat: ThroatPorts {
+            engaged: t.output("throat.engaged", "1", "1 while the pendant passes over the hook's throat (sliding contact)"),
+            slip: t.output("throat.slip", "m", "pendant slid through the throat since it was caught (towards y > 0: +)"),
+            wrap_angle: t.output("throat.wrap_angle", "rad", "angle between the two spans leaving the throat"),
+            tension: [1, 2].map(|k| {
+                t.output(&format!("throat.tension[{k}]"), "N", &format!("tension of span {k} at the throat ({})", ["y < 0", "y > 0"][k - 1]))
+            }),
+            transfers: t.output("throat.transfers", "1", "hand-overs to the sliding contact plus releases from it"),
+        },
         deck_force: t.output("deck_force", "N", "total cable-deck normal force"),
         support_force: (1..=4)
             .map(|k| t.output(&format!("support_force[{k}]"), "N", &format!("force of support {k} on the cable")))

@@ -97,6 +97,11 @@ pub struct Rope {
     pub bounds: [Vector3<f64>; 2],
     /// Interior nodes that carry a bending spring: lo..hi.
     pub bend_range: (usize, usize),
+    /// Nodes lo..=hi whose bending springs are off for now: where the
+    /// pendant passes over the hook's throat (contact/throat.rs), whose
+    /// radius, not the chain, sets the bend there.
+    #[serde(default)]
+    pub bend_skip: Option<(usize, usize)>,
     /// Node loads of the current step (filled by the caller after
     /// [`Rope::internal_forces`]), N.
     #[serde(skip)]
@@ -162,6 +167,7 @@ impl Rope {
             ei,
             bend,
             bend_range: (1, n - 1),
+            bend_skip: None,
             force: vec![Vector3::zeros(); n],
             tension: vec![0.0; rest.len()],
             damping_ratio: 0.0,
@@ -284,7 +290,11 @@ impl Rope {
         self.longest_element = longest;
         if self.ei > 0.0 {
             let (lo, hi) = self.bend_range;
+            let (skip_lo, skip_hi) = self.bend_skip.unwrap_or((usize::MAX, 0));
             for i in lo..hi {
+                if i >= skip_lo && i <= skip_hi {
+                    continue;
+                }
                 let [al, ar, k] = self.bend[i];
                 let b = ((x[i + 1] - x[i]) * ar - (x[i] - x[i - 1]) * al) * k;
                 f[i - 1] -= b * al;
@@ -379,7 +389,9 @@ impl Rope {
         }
         let (lo, hi) = self.bend_range;
         let x = &self.x;
+        let (skip_lo, skip_hi) = self.bend_skip.unwrap_or((usize::MAX, 0));
         (lo..hi)
+            .filter(|&i| !(i >= skip_lo && i <= skip_hi))
             .map(|i| {
                 let [al, ar, k] = self.bend[i];
                 0.5 * k * ((x[i + 1] - x[i]) * ar - (x[i] - x[i - 1]) * al).norm_squared()

@@ -259,6 +259,15 @@ impl CableCore {
             v.set_real(w.interaction, f64::from(self.interaction[k]) + 1.0);
             v.set_real(w.first_touch_time, self.first_touch[k].unwrap_or(-1.0));
         }
+        let th = &p.throat;
+        let engaged = th.state.as_ref();
+        v.set_real(o.throat.engaged, if engaged.is_some() { 1.0 } else { 0.0 });
+        v.set_real(o.throat.slip, th.slip_length());
+        v.set_real(o.throat.wrap_angle, engaged.map_or(0.0, |e| e.wrap));
+        for (r, t) in o.throat.tension.iter().zip(engaged.map_or([0.0; 2], |e| e.tension)) {
+            v.set_real(*r, t);
+        }
+        v.set_real(o.throat.transfers, f64::from(th.engagements + th.releases));
         v.set_real(o.deck_force, p.deck.normal_force);
         for (r, f) in o.support_force.iter().zip(&p.supports.force) {
             v.set_real(*r, *f);
@@ -287,6 +296,8 @@ impl CableCore {
         v.set_real(e.dissipated_deck, l.dissipated_deck);
         v.set_real(e.dissipated_hook, l.dissipated_hook);
         v.set_real(e.dissipated_tires, l.dissipated_tires);
+        v.set_real(e.dissipated_throat, th.dissipated);
+        v.set_real(e.created_throat, th.created);
         v.set_real(e.work_head, l.work_head);
         for (r, w) in e.work_tires.iter().zip(&l.work_tires) {
             v.set_real(*r, *w);

@@ -70,6 +70,10 @@ pub struct HookContact {
     /// elements).
     #[serde(default)]
     pub stuck: Vec<usize>,
+    /// Elements a..b left to the engaged throat ([`super::throat`]): the
+    /// spans' end elements and the nodes riding on the hook.
+    #[serde(default)]
+    pub skip: Option<(usize, usize)>,
     /// This evaluation's contacts, for the dissipation once the rope has
     /// stepped ([`HookContact::dissipation`]).
     #[serde(skip)]
@@ -86,6 +90,12 @@ struct Record {
     force: Vector3<f64>,
     /// The head's velocity at the contact's surface point, m/s.
     head_velocity: Vector3<f64>,
+    /// The capsule pushing.
+    capsule: usize,
+    /// Normal force, N.
+    normal: f64,
+    /// The cable's speed relative to the head's surface there, m/s.
+    relative_speed: f64,
 }
 
 impl HookContact {
@@ -97,8 +107,25 @@ impl HookContact {
             state: vec![TangentialState::default(); elements * HEAD_CAPSULE_COUNT],
             elastic_before: 0.0,
             stuck: Vec::new(),
+            skip: None,
             records: Vec::new(),
         }
+    }
+
+    /// The contact on the lip or the groove with the largest normal force
+    /// at the last evaluation, with the pull of the cable on the hook
+    /// (`force`, N, deck frame): the throat's hand-over candidate.
+    pub fn throat_candidate(&self, force: Vector3<f64>) -> Option<super::throat::Candidate> {
+        self.records
+            .iter()
+            .filter(|r| r.capsule <= super::throat::GROOVE && r.normal > 0.0)
+            .max_by(|a, b| a.normal.total_cmp(&b.normal))
+            .map(|r| super::throat::Candidate {
+                element: r.element,
+                s: r.s,
+                pull: force,
+                relative_speed: r.relative_speed,
+            })
     }
 
     /// Bounding sphere of the chain in the head frame: centre and radius, m.
@@ -151,6 +178,14 @@ impl HookContact {
                 e = if interior { (e + ahead.max(1)).min(elements - 1) } else { e + 1 };
                 continue;
             }
+            if let Some((lo, hi)) = self.skip
+                && e >= lo
+                && e < hi
+            {
+                self.state[e * HEAD_CAPSULE_COUNT..(e + 1) * HEAD_CAPSULE_COUNT].fill(TangentialState::default());
+                e += 1;
+                continue;
+            }
             let mut stuck = false;
             for (k, &(a, b, r)) in caps.iter().enumerate() {
                 let slot = e * HEAD_CAPSULE_COUNT + k;
@@ -179,7 +214,15 @@ impl HookContact {
                 weighted += (surface - head.r) * c.normal.abs();
                 out.normal += c.normal;
                 by_region[k] += c.normal;
-                self.records.push(Record { element: e, s, force: c.force, head_velocity: v_head });
+                self.records.push(Record {
+                    element: e,
+                    s,
+                    force: c.force,
+                    head_velocity: v_head,
+                    capsule: k,
+                    normal: c.normal,
+                    relative_speed: (v_cable - v_head).norm(),
+                });
                 out.elastic_energy += c.elastic_energy;
             }
             if stuck {

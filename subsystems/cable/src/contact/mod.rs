@@ -6,6 +6,7 @@
 pub mod deck;
 pub mod geometry;
 pub mod hook;
+pub mod throat;
 pub mod tire;
 
 use crate::params::{CableParams, ContactParams};
