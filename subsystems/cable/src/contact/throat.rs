@@ -80,6 +80,11 @@ pub const CAPTURE_TRAVEL: f64 = 0.035;
 /// and the sub-step, not of the rope. 2 m/s is 3.5 % of the engaging
 /// speed.
 pub const CAPTURE_SPEED: f64 = 2.0;
+/// Elements of each span next to the throat that the penalty contact
+/// leaves to it as well, 1: the spans leave P straight and graze the
+/// capsule they wrap (see [`Throat::point`]); pushed out there by the
+/// penalty contact, they fought the pulley.
+pub const SPAN_CLEARANCE: usize = 3;
 /// Distance within which P counts as touching a capsule, m.
 const TOUCH_TOLERANCE: f64 = 1e-3;
 /// Step of the slide's projected descent, m.
@@ -132,6 +137,12 @@ fn project_out(g: &HeadGeometry, radius: f64, mut p: Vector3<f64>) -> Vector3<f6
         }
     }
     p
+}
+
+/// The cable's centre at `p` pushed out of the capsules onto the head's
+/// plane of symmetry, head frame.
+fn pocket_start(g: &HeadGeometry, radius: f64, p: Vector3<f64>) -> Vector3<f64> {
+    project_out(g, radius, Vector3::new(p.x, 0.0, p.z))
 }
 
 /// Slides the cable's centre from `start` along `pull` (head frame; both
@@ -193,7 +204,7 @@ pub struct Engaged {
     s: Vec<f64>,
     /// Material rest length of every element, m (restored on release).
     rest: Vec<f64>,
-    /// P in the head frame, m.
+    /// P, where the cable's centre touches the hook, head frame, m.
     pub point_head: Vector3<f64>,
     /// Rate of P over the hook, head frame, m/s (last sub-step).
     slide_rate: Vector3<f64>,
@@ -289,7 +300,7 @@ impl Throat {
     /// Elements the penalty contact must leave alone: those of the absorbed
     /// nodes and each span's end element, a..b.
     pub fn elements(&self) -> Option<(usize, usize)> {
-        self.state.as_ref().map(|e| (e.a, e.b))
+        self.state.as_ref().map(|e| (e.a.saturating_sub(SPAN_CLEARANCE), e.b + SPAN_CLEARANCE))
     }
 
     /// Kinetic and potential energy the absorbed nodes carry, J (part of
@@ -352,7 +363,7 @@ impl Throat {
             b,
             s,
             rest,
-            point_head: Vector3::new(p_head.x, 0.0, p_head.z),
+            point_head: pocket_start(geometry, self.radius, p_head),
             slide_rate: Vector3::zeros(),
             force: c.pull,
             tension: [0.0; 2],
@@ -374,7 +385,14 @@ impl Throat {
         true
     }
 
-    /// P and its velocity in the deck frame.
+    /// P and its velocity in the deck frame: the cable's centre where it
+    /// touches the hook. The spans leave it straight and, over a wrap of
+    /// theta about a capsule of radius R (with the cable's), graze the
+    /// capsule by up to R (1 - cos(theta / 2)) (4 mm at 0.9 rad); the
+    /// penalty contact leaves them alone there ([`SPAN_CLEARANCE`]). Not
+    /// the apex of their tangents: placed by the pull's direction, the
+    /// apex jumped in as a span went slack and out as it snapped taut,
+    /// which fed itself (the point-mass arrest blew up at 0.22 s).
     fn point(e: &Engaged, head: &HeadPose) -> (Vector3<f64>, Vector3<f64>) {
         let p = head.r + head.rot * e.point_head;
         let v = head.v + head.w.cross(&(p - head.r)) + head.rot * e.slide_rate;
@@ -524,6 +542,14 @@ impl Throat {
                     rope.inv_mass[node] = w;
                     e.inv_mass.retain(|(i, _)| *i != node);
                 }
+            }
+            // Every element of the old range back to its material length
+            // first: a released node's outer element leaves the range and
+            // kept the span's end rest length (regression: twice its
+            // length, slack, the node flew off at 34 m/s and the spans
+            // snapped to 2.5 MN).
+            for k in e.a..e.b {
+                rope.set_rest(k, e.rest[k]);
             }
             e.a = na;
             e.b = nb;
