@@ -51,8 +51,24 @@ fn metric(s: &Value, name: &str) -> f64 {
 
 #[test]
 fn point_mass_arrest_stops_within_the_mk7_rating_with_the_ledger_closed() {
+    assert_point_mass_arrest(&[]);
+}
+
+/// The same with the sliding throat contact (contact/throat.rs).
+/// Regression: releasing a node from the throat onto a span left its outer
+/// element with the span's end rest length (twice its length): slack, the
+/// node flew off at 34 m/s, the spans snapped to 2.5 MN and the run blew up
+/// at 0.07 s.
+#[test]
+fn point_mass_arrest_with_the_sliding_throat() {
+    assert_point_mass_arrest(&["--set", "cable.throat_slide_speed=20"]);
+}
+
+/// The point-mass arrest with `extra` arguments: within the MK7 rating,
+/// below the cables' strengths, the ledger closed.
+fn assert_point_mass_arrest(extra: &[&str]) {
     let out = tempfile::tempdir().unwrap();
-    assert!(run_arrest(out.path(), &[]).success(), "the arrest run failed");
+    assert!(run_arrest(out.path(), extra).success(), "the arrest run failed");
     let s = summary(out.path());
     let m = |n: &str| metric(&s, n);
     println!("{:#}", s["metrics"]);
@@ -61,9 +77,10 @@ fn point_mass_arrest_stops_within_the_mk7_rating_with_the_ledger_closed() {
     assert!(m("arrest_time_s") > 1.0 && m("arrest_time_s") < 4.0, "arrest time {}", m("arrest_time_s"));
     // Mean deceleration of a carrier arrest, issue 6: 1.8-2.5 g.
     assert!((1.8..=2.5).contains(&m("mean_decel_g")), "mean deceleration {} g", m("mean_decel_g"));
-    // Breaking strengths: pendant 700 kN (cable-string default, the low end
-    // of 650-800 kN), purchase cable 956 kN (polyester core).
-    assert!(m("peak_pendant_tension_n") < 700e3, "pendant {}", m("peak_pendant_tension_n"));
+    // Breaking strengths: pendant 912 kN (the cross-deck pendant's 205,000
+    // lbf; measured peaks 672 kN, 667 kN with the sliding throat), purchase
+    // cable 956 kN (polyester core).
+    assert!(m("peak_pendant_tension_n") < 912e3, "pendant {}", m("peak_pendant_tension_n"));
     assert!(m("peak_purchase_tension_n") < 956e3, "purchase {}", m("peak_purchase_tension_n"));
     // The engine takes most of the energy.
     let kinetic0 = 0.5 * 16500.0 * 60.0 * 60.0;

@@ -146,6 +146,8 @@ impl ArrestingGear {
     /// mm of payout by 0.086 s and 50 mm by 0.3 s, the mid-span tension 0
     /// from 26 ms, the pendant's centre sinking from 80 to 20 mm before the
     /// hook arrived (regression test `a_pretensioned_pendant_holds_at_battery`).
+    // The side index addresses the per-side arrays and the tension at once.
+    #[allow(clippy::needless_range_loop)]
     pub fn hold_at_rest(&mut self, tension: [f64; 2]) {
         let p = self.params;
         let r = self.reeving;
@@ -167,16 +169,20 @@ impl ArrestingGear {
         let ad = p.anchor_damper;
         for i in 0..2 {
             let t = tension[i];
-            self.d[i] = balance(
-                r.damper_sheave.kinematic * t,
-                &|s| sd.spring_force(s),
-                &|s| sd.stiffness_at(s),
-                self.d[i],
-            );
+            self.d[i] =
+                balance(r.damper_sheave.kinematic * t, &|s| sd.spring_force(s), &|s| sd.stiffness_at(s), self.d[i]);
             self.a[i] = balance(r.anchor.kinematic * t, &|s| ad.spring_force(s), &|s| ad.stiffness_at(s), self.a[i]);
         }
         let engine = self.engine;
-        let outside = |x: f64| if x < 0.0 { x } else if x > p.ram_stroke { x - p.ram_stroke } else { 0.0 };
+        let outside = |x: f64| {
+            if x < 0.0 {
+                x
+            } else if x > p.ram_stroke {
+                x - p.ram_stroke
+            } else {
+                0.0
+            }
+        };
         let stop = |x: f64| if outside(x) != 0.0 { p.ram_stop_stiffness } else { 0.0 };
         self.x = balance(
             r.crosshead.kinematic * (tension[0] + tension[1]),
@@ -186,8 +192,7 @@ impl ArrestingGear {
         );
         for i in 0..2 {
             self.u[i] = 0.0;
-            self.stretch_offset[i] =
-                self.rope.stretch(tension[i]) + 2.0 * self.d[i] + r.ratio * self.x + self.a[i];
+            self.stretch_offset[i] = self.rope.stretch(tension[i]) + 2.0 * self.d[i] + r.ratio * self.x + self.a[i];
         }
         self.vu = [0.0; 2];
         self.vd = [0.0; 2];

@@ -339,7 +339,8 @@ impl Pendant {
             }
             if let Some(t) = throat {
                 loads.head.point_head = if loads.head.normal > 0.0 {
-                    (loads.head.point_head * loads.head.normal + t.point_head * t.normal) / (loads.head.normal + t.normal)
+                    (loads.head.point_head * loads.head.normal + t.point_head * t.normal)
+                        / (loads.head.normal + t.normal)
                 } else {
                     t.point_head
                 };

@@ -113,12 +113,13 @@ pub struct CableParams {
     /// 1.5e-5 s), xi 0.1 [E], mu 0.2 [S] (dynamic cable-sheave friction).
     pub hook: ContactParams,
     /// Fastest slide of the caught pendant's centre over the hook's
-    /// surface, m/s (contact/throat.rs). Default 20 [E]: the cable's
-    /// centre cannot cross the lip faster than the hook moves across the
-    /// cable (1-9 m/s after the impact); 20 m/s lets the throat point
-    /// follow any pull within a millimetre per 50 us sub-step. 0: no
-    /// sliding contact, the penalty contact throughout (the first wave's
-    /// model, kept to compare against).
+    /// surface with the sliding throat contact (contact/throat.rs), m/s; 0
+    /// (the default): no sliding contact, the penalty contact throughout.
+    /// 20 [E] is the value to use: the cable's centre cannot cross the lip
+    /// faster than the hook moves across the cable (1-9 m/s after the
+    /// impact). Off by default by measurement (README, "The engaged hook"):
+    /// with hook-rigid it gives the penalty contact's arrest, but with
+    /// hook-fe the cable's books open by 2.9 %.
     pub throat_slide_speed: f64,
     /// Tire-cable contact. Default k 2e6 N/m [E] (the tire's vertical
     /// stiffness, rated load over rated deflection, about 1.6e6), xi 0.3 [E],
@@ -166,7 +167,7 @@ impl Default for CableParams {
             support_damping: 300.0,
             deck: ContactParams { stiffness: 1e7, damping_ratio: 0.2, friction: 0.3 },
             hook: ContactParams { stiffness: 1e8, damping_ratio: 0.1, friction: 0.2 },
-            throat_slide_speed: 20.0,
+            throat_slide_speed: 0.0,
             tire: ContactParams { stiffness: 2e6, damping_ratio: 0.3, friction: 0.5 },
             contact_thickness: 5e-3,
             contact_thickness_factor: 1.0,

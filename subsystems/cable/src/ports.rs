@@ -189,7 +189,11 @@ fn declare_outputs(t: &mut VariableTable) -> OutputPorts {
             "dissipated_throat",
             "net energy the engaged hook's sliding contact took out (slip friction, slide over the hook, node transfers; negative: created)",
         ),
-        created_throat: e(t, "created_throat", "the most energy the sliding contact has put in so far: the lowest its net line has been (<= 0)"),
+        created_throat: e(
+            t,
+            "created_throat",
+            "the most energy the sliding contact has put in so far: the lowest its net line has been (<= 0)",
+        ),
         work_head: e(t, "work_head", "work the hook head did on the cable unit (-integral f.v + m.w)"),
         work_tires: WHEELS.map(|w| e(t, &format!("work_{w}"), &format!("work {w} did on the cable unit"))),
         work_gear: e(t, "work_gear", "work the pendant did on the gear at the deck sheaves"),

@@ -135,10 +135,13 @@ impl CableCore {
                 // sub-step's start; the head moves with its mid-step velocity
                 // (the input polynomial there plus the proxy's mean), so that
                 // is what the hook loses: the same midpoint rule as a body
-                // integrating the returned mean load.
+                // integrating the returned mean load; likewise the moment
+                // with the mid-step angular velocity.
                 let mid = tau + 0.5 * hs;
                 let v_mid = vec3(&|r: RealRef| io.input_at(r, mid), &ports.head.v) + (dv_start + delta_v) * 0.5;
-                self.pendant.ledger.work_head -= l.head.force.dot(&(v_mid - hp.v)) * hs;
+                let w_mid = vec3(&|r: RealRef| io.input_at(r, mid), &ports.head.w);
+                self.pendant.ledger.work_head -=
+                    (l.head.force.dot(&(v_mid - hp.v)) + l.head.moment.dot(&(w_mid - hp.w))) * hs;
             }
             let frac = 1.0 / n as f64;
             sum.head.force += l.head.force * frac;

@@ -218,10 +218,6 @@ pub struct Engaged {
     inv_mass: Vec<(usize, f64)>,
     /// Energy the absorbed nodes carry (kinetic at P's velocity plus m g z), J.
     carried: f64,
-    /// Momentum given to the nodes riding on the hook since the last load,
-    /// N.s: the hook gives it (it goes back as the force -impulse / dt).
-    #[serde(default)]
-    impulse: Vector3<f64>,
 }
 
 /// The sliding contact's own state and ledger.
@@ -370,7 +366,6 @@ impl Throat {
             wrap: 0.0,
             inv_mass: (a + 1..b).map(|i| (i, rope.inv_mass[i])).collect(),
             carried: 0.0,
-            impulse: Vector3::zeros(),
         };
         self.state = Some(state);
         let work = self.place_only(rope, head);
@@ -562,27 +557,28 @@ impl Throat {
     }
 
     /// Puts the absorbed nodes at P with P's velocity and refreshes the
-    /// energy they carry; adds the momentum this gives them to the impulse
-    /// the hook pays and returns the hook's work on it at its rigid
-    /// velocity, J (what the hook's side books for it).
+    /// energy they carry. Returns the work the hook does on the momentum
+    /// this gives them, J: none, since the hook is not given their inertia.
+    /// Passed back as a force (-momentum change / dt), it fed the hook's
+    /// proxy in the cable's sub-steps: with hook-fe's 1.32 kg head node the
+    /// 0.44 kg of riding cable answered every change of the spans' pull
+    /// with a third of it, and the cable's books opened by 1.45 MJ over
+    /// the arrest (closure 3.4 %). What their energy changes by goes to the
+    /// throat's line instead (about 0.8 kJ over an arrest from 60 m/s).
     fn place_only(&mut self, rope: &mut Rope, head: &HeadPose) -> f64 {
         let g = self.gravity;
         let Some(e) = self.state.as_mut() else { return 0.0 };
         let (p, v) = Self::point(e, head);
-        let rigid = head.v + head.w.cross(&(p - head.r));
         let mut mass = 0.0;
-        let mut impulse = Vector3::zeros();
         for i in e.a + 1..e.b {
-            impulse += (v - rope.v[i]) * rope.mass[i];
             rope.x[i] = p;
             rope.v[i] = v;
             rope.inv_mass[i] = 0.0;
             mass += rope.mass[i];
         }
-        e.impulse += impulse;
         e.carried = mass * (0.5 * v.norm_squared() + g * p.z);
         rope.bend_skip = Some((e.a, e.b));
-        impulse.dot(&rigid)
+        0.0
     }
 
     /// Back to the penalty contact: the absorbed nodes go onto their spans'
@@ -635,25 +631,13 @@ impl Throat {
             f += rope.force[i] - rope.base_load[i];
         }
         e.force = f;
-        // The nodes the hook set moving push back on it.
-        if dt > 0.0 {
-            f -= e.impulse / dt;
-        }
-        e.impulse = Vector3::zeros();
         e.tension = [rope.tension[e.a], rope.tension[e.b - 1]];
         let (p, _) = Self::point(e, head);
         let slide = (head.rot * e.slide_rate).dot(&e.force) * dt;
         let region = Some(GROOVE);
         let point_head = e.point_head;
         self.book(slide);
-        HeadLoad {
-            force: f,
-            moment: (p - head.r).cross(&f),
-            point_head,
-            normal: f.norm(),
-            region,
-            elastic_energy: 0.0,
-        }
+        HeadLoad { force: f, moment: (p - head.r).cross(&f), point_head, normal: f.norm(), region, elastic_energy: 0.0 }
     }
 
     /// How far the pendant has slid through the throat since engagement, m.
@@ -725,8 +709,13 @@ mod slip_tests {
     /// frees (1e-9 relative), positive, and less with friction.
     #[test]
     fn the_spans_slip_to_the_capstan_ratio_and_book_the_strain_energy_they_free() {
-        let head =
-            HeadPose { r: Vector3::zeros(), rot: Matrix3::identity(), v: Vector3::zeros(), w: Vector3::zeros(), mass: f64::INFINITY };
+        let head = HeadPose {
+            r: Vector3::zeros(),
+            rot: Matrix3::identity(),
+            v: Vector3::zeros(),
+            w: Vector3::zeros(),
+            mass: f64::INFINITY,
+        };
         let mut freed = Vec::new();
         for mu in [0.0, 0.2] {
             let (mut rope, k) = v_over_post();
