@@ -126,3 +126,43 @@ fn a_pendant_ten_times_past_its_strength_stops_the_run() {
     let messages = tailhook_tests::read_mcap(&out.path().join("recording.mcap"));
     assert!(!messages.is_empty(), "the recording up to the failure is a readable MCAP");
 }
+
+/// Issue 15: off-design arrests of the point mass, the gear's weight
+/// setting matched to the mass and its cam left at the 60 m/s design
+/// speed: 12 / 16.5 / 20 t at 50 / 60 / 70 m/s (the four corners and the
+/// design point). Each is arrested within the MK7-3's 104 m (measured
+/// 94.8-95.8 m over the nine of the grid: the cam's constant runout), the
+/// peak hook force is at most 1.3 times mass x peak deceleration + thrust
+/// (for a point mass that is Newton's law, measured 0.987-0.999: the
+/// deceleration the unit reports and
+/// the force it applies agree; the issue's factor is for the aircraft,
+/// whose hook load also has the gear's and the hook's dynamics), and the
+/// pendant stays below its 912 kN strength (measured at most 780 kN, 20 t
+/// at 70 m/s; the hardest deceleration 9.9 g, 12 t at 70 m/s: the cam set
+/// for 60 m/s meets 36 % more energy).
+#[test]
+fn off_design_arrests_stay_within_the_rating() {
+    for (m, v) in [(12000.0, 50.0), (12000.0, 70.0), (16500.0, 60.0), (20000.0, 50.0), (20000.0, 70.0)] {
+        let out = tempfile::tempdir().unwrap();
+        let sets = [format!("mass.m={m}"), format!("mass.v0[1]={v}"), format!("cable.gear.weight_setting={m}")];
+        let mut args = Vec::new();
+        for s in &sets {
+            args.extend(["--set", s.as_str()]);
+        }
+        assert!(run_arrest(out.path(), &args).success(), "{m} kg at {v} m/s: the run failed");
+        let s = summary(out.path());
+        let x = |n: &str| metric(&s, n);
+        let newton = m * x("peak_decel_g") * 9.80665 + 137_293.0;
+        println!(
+            "{m} kg at {v} m/s: runout {:.1} m, peak {:.2} g, hook {:.0} kN ({:.3} of m a + thrust), pendant {:.0} kN",
+            x("runout_m"),
+            x("peak_decel_g"),
+            x("peak_hook_force_n") / 1e3,
+            x("peak_hook_force_n") / newton,
+            x("peak_pendant_tension_n") / 1e3
+        );
+        assert!(x("runout_m") > 50.0 && x("runout_m") <= 104.0, "{m} kg at {v} m/s: runout {}", x("runout_m"));
+        assert!(x("peak_hook_force_n") <= 1.3 * newton, "{m} kg at {v} m/s: hook {} N", x("peak_hook_force_n"));
+        assert!(x("peak_pendant_tension_n") < 912e3, "{m} kg at {v} m/s: pendant {}", x("peak_pendant_tension_n"));
+    }
+}
