@@ -200,6 +200,7 @@ impl Pendant {
         .into_iter()
         .fold(0.0, f64::max);
         unit.settle_to_pretension(p.settle_time);
+        unit.rope.internal_forces();
         let pulls = unit.end_pulls();
         if let Some(g) = &mut unit.gear {
             g.hold_at_rest(pulls);

@@ -44,7 +44,6 @@ fn run(h: f64, proxy: bool) -> Outcome {
     let mut out =
         Outcome { coupling_error: 0.0, kinetic_change: 0.0, peak_force: 0.0, region: 0.0, contact_point_z: 0.0 };
     let steps = (0.04 / h).round() as usize;
-    let mut forward = 0.0f64;
     for _ in 0..steps {
         set_head(&mut u, x, v, f / MASS);
         u.step(h).unwrap();
@@ -57,13 +56,8 @@ fn run(h: f64, proxy: bool) -> Outcome {
             out.region = u.get("hook_region");
             out.contact_point_z = u.get("head.contact_point[3]");
         }
-        forward = forward.max(f);
+        assert!(f <= 1e-6, "the cable pulls the head back, never forward: {f}");
     }
-    // The cable pulls the head back; forward only by the inertia of the
-    // cable riding on the engaged hook (contact/throat.rs: its 0.2 kg
-    // nodes slow with the head and push on it), measured 1.2 kN at most
-    // against a 141 kN peak; bound 2 % of the peak.
-    assert!(forward <= 0.02 * out.peak_force, "the cable pushed the head forward with {forward} N");
     out.kinetic_change = 0.5 * MASS * (v * v - 60.0 * 60.0);
     out.coupling_error = out.kinetic_change + u.get("energy.work_head");
     out

@@ -368,10 +368,10 @@ impl Throat {
             carried: 0.0,
         };
         self.state = Some(state);
-        let work = self.place_only(rope, head);
+        self.place_only(rope, head);
         self.set_rests(rope);
         let after = local_energy(rope, self.gravity, a.saturating_sub(1), (b + 1).min(n - 1)) + self.carried();
-        self.book(before - after + work);
+        self.book(before - after);
         // P sits on the head's plane of symmetry, the contact point may
         // not: the spans take the material to where their tensions agree
         // (straight through, no wrap yet, so no friction holds it).
@@ -396,8 +396,7 @@ impl Throat {
 
     /// Puts the absorbed nodes at P with P's velocity, booking the work the
     /// spans' last pull did over the displacement the sub-step's drift
-    /// missed, and the hook's work on the nodes' momentum against the
-    /// change of the energy they carry.
+    /// missed and the change of the energy they carry.
     fn place(&mut self, rope: &mut Rope, head: &HeadPose) {
         let Some(e) = self.state.as_ref() else { return };
         let (p, _) = Self::point(e, head);
@@ -409,9 +408,9 @@ impl Throat {
         // every absorbed node, which all sit at the same point.
         let nodes = (e.b - e.a - 1).max(1) as f64;
         let before = e.carried;
-        let work = self.place_only(rope, head);
+        self.place_only(rope, head);
         let after = self.carried();
-        self.book(correction / nodes + work + before - after);
+        self.book(correction / nodes + before - after);
     }
 
     /// Rest lengths of the spans' end elements from xi; the absorbed
@@ -549,25 +548,23 @@ impl Throat {
             e.a = na;
             e.b = nb;
             self.set_rests(rope);
-            let work = self.place_only(rope, head);
+            self.place_only(rope, head);
             let e = self.state.as_ref().expect("engaged");
             let after = local_energy(rope, g, lo, hi) + e.carried;
-            self.book(before - after + work);
+            self.book(before - after);
         }
     }
 
     /// Puts the absorbed nodes at P with P's velocity and refreshes the
-    /// energy they carry. Returns the work the hook does on the momentum
-    /// this gives them, J: none, since the hook is not given their inertia.
-    /// Passed back as a force (-momentum change / dt), it fed the hook's
-    /// proxy in the cable's sub-steps: with hook-fe's 1.32 kg head node the
-    /// 0.44 kg of riding cable answered every change of the spans' pull
-    /// with a third of it, and the cable's books opened by 1.45 MJ over
-    /// the arrest (closure 3.4 %). What their energy changes by goes to the
-    /// throat's line instead (about 0.8 kJ over an arrest from 60 m/s).
-    fn place_only(&mut self, rope: &mut Rope, head: &HeadPose) -> f64 {
+    /// energy they carry. The hook is not given their inertia: passed back
+    /// as a force (-momentum change / dt), it fed the hook's proxy in the
+    /// cable's sub-steps (with hook-fe's 1.32 kg head node the 0.44 kg of
+    /// riding cable answered every change of the spans' pull with a third
+    /// of it). What their energy changes by goes to the throat's line
+    /// (about 0.8 kJ over an arrest from 60 m/s).
+    fn place_only(&mut self, rope: &mut Rope, head: &HeadPose) {
         let g = self.gravity;
-        let Some(e) = self.state.as_mut() else { return 0.0 };
+        let Some(e) = self.state.as_mut() else { return };
         let (p, v) = Self::point(e, head);
         let mut mass = 0.0;
         for i in e.a + 1..e.b {
@@ -578,7 +575,6 @@ impl Throat {
         }
         e.carried = mass * (0.5 * v.norm_squared() + g * p.z);
         rope.bend_skip = Some((e.a, e.b));
-        0.0
     }
 
     /// Back to the penalty contact: the absorbed nodes go onto their spans'
