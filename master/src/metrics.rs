@@ -42,13 +42,16 @@ struct Metric {
     covered: f64,
     /// For max-within: the moving-mean length, s (0: none), over `history`.
     average: f64,
-    /// For max-drop-rate: the factor and the recent (t, x) history.
+    /// For max-drop-rate: the factor and the recent (t, x) history (for
+    /// ripple: every (t, x) from the lead-in's end on).
     scale: f64,
     history: std::collections::VecDeque<(f64, f64)>,
     /// Stop observing once this signal exceeds 0.5.
     stop_when: Option<(usize, usize)>,
     stopped: bool,
     seen: bool,
+    /// For ripple: the seconds left out before observing ends.
+    before_stop: f64,
 }
 
 pub struct Metrics {
@@ -77,6 +80,7 @@ impl Metrics {
                 at_metric,
                 stop_when,
                 scale,
+                before_stop,
             } = spec;
             let key = format!("metrics[{i}]");
             let err = |k: &str, m: String| ScenarioError::at(file, format!("{key}.{k}"), m);
@@ -114,6 +118,7 @@ impl Metrics {
                     | MetricKind::TimeOfMaxWithin
                     | MetricKind::MeanWithin
                     | MetricKind::MeanDropRate
+                    | MetricKind::Ripple
             );
             let threshold = match (needs_threshold, threshold) {
                 (true, Some(t)) => *t,
@@ -140,7 +145,8 @@ impl Metrics {
                     | MetricKind::MaxWithin
                     | MetricKind::TimeOfMaxWithin
                     | MetricKind::MeanWithin
-                    | MetricKind::MeanDropRate,
+                    | MetricKind::MeanDropRate
+                    | MetricKind::Ripple,
                     Some(list),
                 ) if list.len() == 1 => vec![find("when", &list[0])?],
                 (
@@ -149,7 +155,8 @@ impl Metrics {
                     | MetricKind::MaxWithin
                     | MetricKind::TimeOfMaxWithin
                     | MetricKind::MeanWithin
-                    | MetricKind::MeanDropRate,
+                    | MetricKind::MeanDropRate
+                    | MetricKind::Ripple,
                     _,
                 ) => {
                     return Err(err("when", "this kind needs exactly one signal, e.g. [\"hook.in_contact\"]".into()));
@@ -172,7 +179,11 @@ impl Metrics {
             };
             let windowed = matches!(
                 kind,
-                MetricKind::MaxWithin | MetricKind::TimeOfMaxWithin | MetricKind::MeanWithin | MetricKind::MaxDropRate
+                MetricKind::MaxWithin
+                    | MetricKind::TimeOfMaxWithin
+                    | MetricKind::MeanWithin
+                    | MetricKind::MaxDropRate
+                    | MetricKind::Ripple
             );
             let window = match (windowed, kind, window) {
                 (true, _, Some(w)) | (false, MetricKind::DescentAfter, Some(w)) if w.is_finite() && *w > 0.0 => *w,
@@ -183,8 +194,8 @@ impl Metrics {
                 (false, _, Some(_)) => {
                     return Err(err(
                         "window",
-                        "only max-within, time-of-max-within, mean-within, max-drop-rate and descent-after take a \
-                         window"
+                        "only max-within, time-of-max-within, mean-within, max-drop-rate, ripple and descent-after \
+                         take a window"
                             .into(),
                     ));
                 }
@@ -195,9 +206,24 @@ impl Metrics {
                 (MetricKind::MaxWithin | MetricKind::TimeOfMaxWithin, Some(_)) => {
                     return Err(err("average", "expected a duration >= 0 (s)".into()));
                 }
-                (_, Some(_)) => {
-                    return Err(err("average", "only max-within and time-of-max-within take an average".into()));
+                (MetricKind::Ripple, Some(a)) if a.is_finite() && *a > 0.0 => *a,
+                (MetricKind::Ripple, _) => {
+                    return Err(err("average", "ripple needs the moving mean's length, a duration > 0 (s)".into()));
                 }
+                (_, Some(_)) => {
+                    return Err(err(
+                        "average",
+                        "only max-within, time-of-max-within and ripple take an average".into(),
+                    ));
+                }
+                (_, None) => 0.0,
+            };
+            let before_stop = match (kind, before_stop) {
+                (MetricKind::Ripple, Some(b)) if b.is_finite() && *b >= 0.0 => *b,
+                (MetricKind::Ripple, Some(_)) => {
+                    return Err(err("before_stop", "expected a duration >= 0 (s)".into()));
+                }
+                (_, Some(_)) => return Err(err("before_stop", "only ripple takes before_stop".into())),
                 (_, None) => 0.0,
             };
             let rate = matches!(kind, MetricKind::MaxDropRate | MetricKind::MeanDropRate);
@@ -248,6 +274,7 @@ impl Metrics {
                 stop_when,
                 stopped: false,
                 seen: false,
+                before_stop,
             });
         }
         Ok(Self { items, reference })
@@ -404,6 +431,14 @@ impl Metrics {
                     }
                     m.time = t;
                 }
+                MetricKind::Ripple => {
+                    if m.trigger.is_none() && out(m.when[0]) > m.threshold {
+                        m.trigger = Some(t);
+                    }
+                    if m.trigger.is_some_and(|t0| t >= t0 + m.window) {
+                        m.history.push_back((t, x));
+                    }
+                }
                 MetricKind::DescentAfter => {
                     if m.start.is_none() && m.when.iter().any(|&s| out(s) > m.threshold) {
                         m.start = Some(x);
@@ -425,8 +460,11 @@ impl Metrics {
     pub fn to_json(&self) -> Map<String, Value> {
         self.items
             .iter()
-            .filter(|m| m.seen)
-            .map(|m| {
+            .filter_map(|m| match m.kind {
+                MetricKind::Ripple => ripple(m).map(|r| (m.name.clone(), json!(r))),
+                _ => None,
+            })
+            .chain(self.items.iter().filter(|m| m.seen && m.kind != MetricKind::Ripple).map(|m| {
                 let v = match m.kind {
                     MetricKind::TimeOfMax | MetricKind::TimeOfMaxWithin => json!(m.time),
                     MetricKind::DescentAfter => json!(m.start.unwrap_or(m.value) - m.value),
@@ -437,9 +475,40 @@ impl Metrics {
                     _ => json!(m.value),
                 };
                 (m.name.clone(), v)
-            })
+            }))
             .collect()
     }
+}
+
+/// A ripple metric's value from its samples: rms of x minus its centred
+/// moving mean (the samples within average / 2 either side, cut at the
+/// record's ends) over the samples up to before_stop before the last, as
+/// a fraction of their mean; None without samples or with a zero mean.
+fn ripple(m: &Metric) -> Option<f64> {
+    let samples: Vec<(f64, f64)> = m.history.iter().copied().collect();
+    let t_end = samples.last()?.0 - m.before_stop;
+    let mut prefix = Vec::with_capacity(samples.len() + 1);
+    prefix.push(0.0);
+    for (_, x) in &samples {
+        prefix.push(prefix.last().copied().unwrap_or(0.0) + x);
+    }
+    let half = 0.5 * m.average;
+    let (mut lo, mut hi) = (0, 0);
+    let (mut sum, mut squares, mut count) = (0.0, 0.0, 0usize);
+    for &(t, x) in samples.iter().take_while(|(t, _)| *t <= t_end) {
+        while samples[lo].0 < t - half {
+            lo += 1;
+        }
+        while hi < samples.len() && samples[hi].0 <= t + half {
+            hi += 1;
+        }
+        let mean = (prefix[hi] - prefix[lo]) / (hi - lo) as f64;
+        sum += x;
+        squares += (x - mean).powi(2);
+        count += 1;
+    }
+    let mean = sum / count as f64;
+    (count > 0 && mean != 0.0).then(|| (squares / count as f64).sqrt() / mean.abs())
 }
 
 /// Whether `m` takes its value now: always without `at_metric`, else when

@@ -452,6 +452,10 @@ pub struct MetricSpec {
     /// rebounds only until the hook engages the cable).
     #[serde(default)]
     pub stop_when: Option<String>,
+    /// For `ripple`: leave out the last this many seconds before observing
+    /// ends (at `stop_when` or the run's end), s. Default 0.
+    #[serde(default)]
+    pub before_stop: Option<f64>,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
@@ -513,4 +517,12 @@ pub enum MetricKind {
     /// ends), times `scale`: the aircraft's mean deceleration over the
     /// arrest from its speed (scale = 1 / 9.80665 for g).
     MeanDropRate,
+    /// The rms of the signal about its centred moving mean over `average`
+    /// s, as a fraction of the signal's mean, over the macro steps from
+    /// `window` s after the first instant the `when` signal exceeds
+    /// `threshold` to `before_stop` s before observing ends: how much a
+    /// load rattles about what a structure follows (issue 15: the hook
+    /// force from engagement + 0.2 s to 0.3 s before the stop, about its 5
+    /// ms mean).
+    Ripple,
 }

@@ -8,6 +8,7 @@
 //! tension-only springs) and [`CableFe`] (plus bending springs, so kink
 //! waves travel and reflect). Modules: [`params`] (every parameter, defaults
 //! and tags), [`rope`] (the chain and its central difference), [`supports`],
+//! [`lead`] (the purchase cable's wave impedance at the terminals),
 //! [`contact`] (deck, hook, tire, geometry), [`model`] (the pendant with
 //! everything attached, gear coupling, energy ledger), [`param_table`] and
 //! [`ports`] (the FMI variables), [`arrest`] (engagement, runout and the
@@ -15,6 +16,7 @@
 
 pub mod arrest;
 pub mod contact;
+pub mod lead;
 pub mod model;
 pub mod param_table;
 pub mod params;

@@ -18,6 +18,7 @@ use crate::contact::hook::{HeadLoad, HeadPose, HookContact};
 use crate::contact::law;
 use crate::contact::throat::{Candidate, Throat};
 use crate::contact::tire::{TireContact, Wheel, WheelLoad};
+use crate::lead::LeadImpedance;
 use crate::params::CableParams;
 use crate::rope::Rope;
 use crate::supports::Supports;
@@ -106,6 +107,9 @@ pub struct Pendant {
     pub tires: [TireContact; 3],
     /// The arresting gear; `None` holds the ends (a test rig).
     pub gear: Option<ArrestingGear>,
+    /// The purchase cable's wave impedance at the terminals (lead.rs);
+    /// off without the gear.
+    pub lead: LeadImpedance,
     /// End element rest length at zero payout, m.
     pub lead_rest0: f64,
     pub ledger: Ledger,
@@ -174,6 +178,11 @@ impl Pendant {
         let radius = p.radius();
         let gear = if with_gear { Some(ArrestingGear::new(gear_params).map_err(gear_error)?) } else { None };
         let lead_rest0 = rope.rest[0];
+        let impedance = if with_gear {
+            p.lead_radiation * (gear_params.cable_ea * gear_params.cable_mass_per_length).sqrt()
+        } else {
+            0.0
+        };
         let mut unit = Self {
             params: p,
             gear_params,
@@ -185,6 +194,7 @@ impl Pendant {
             rope,
             supports,
             gear,
+            lead: LeadImpedance::new(impedance),
             lead_rest0,
             ledger: Ledger::default(),
             contact_elastic: 0.0,
@@ -297,7 +307,7 @@ impl Pendant {
         if let Some(g) = &self.gear {
             dt = dt.min(g.stable_step());
         }
-        dt
+        dt.min(self.lead.stable_step(&self.rope))
     }
 
     /// The finest node spacing at rest, m (the elements the hook and the
@@ -367,7 +377,12 @@ impl Pendant {
         }
         self.contact_elastic = elastic;
         let last = self.rope.elements() - 1;
-        let pull = self.end_pulls();
+        let mut pull = self.end_pulls();
+        if let Some(g) = &self.gear {
+            let radiated = self.lead.apply(&mut self.rope, g.payout_rate());
+            pull[0] += radiated[0];
+            pull[1] += radiated[1];
+        }
         self.ledger.dissipated_damping += self.rope.step(dt, self.params.mass_damping);
         self.ledger.dissipated_axial += self.rope.damper_power * dt;
         if head.is_none() {
@@ -381,6 +396,7 @@ impl Pendant {
             for i in 0..2 {
                 self.ledger.work_gear += pull[i] * (after[i] - before[i]);
             }
+            self.lead.account(&self.rope, [after[0] - before[0], after[1] - before[1]], dt);
             self.rope.set_rest(0, self.lead_rest0 + after[0]);
             self.rope.set_rest(last, self.lead_rest0 + after[1]);
         }
@@ -410,6 +426,7 @@ impl Pendant {
             + l.dissipated_hook
             + l.dissipated_tires
             + self.throat.dissipated
+            + self.lead.dissipated
     }
 
     /// Work in minus (stored change + dissipation + work into the gear), J:

@@ -67,6 +67,12 @@ pub fn cable_fields() -> Vec<Field<CableParams>> {
         field!("contact_thickness_factor", "1", "stiffening factor eps of eq. 3", contact_thickness_factor),
         field!("axial_damping", "1", "axial damping ratio of an element's own mode", axial_damping),
         field!("mass_damping", "1/s", "mass-proportional damping alpha", mass_damping),
+        field!(
+            "lead_radiation",
+            "1",
+            "lead dashpot as a fraction of the purchase cable's wave impedance (0: reflecting terminals)",
+            lead_radiation
+        ),
         field!("gravity", "m/s2", "gravitational acceleration along -z", gravity),
         field!("settle_time", "s", "settling time onto the supports at initialization", settle_time),
         field!("max_substep", "s", "largest central difference sub-step", max_substep),

@@ -136,6 +136,13 @@ pub struct CableParams {
     pub axial_damping: f64,
     /// Mass-proportional damping alpha, 1/s. Default 0 [E].
     pub mass_damping: f64,
+    /// Dashpot on each lead element's stretch rate as a fraction of the
+    /// purchase cable's wave impedance sqrt(gear.cable_ea *
+    /// gear.cable_mass_per_length) (lead.rs), 1. Default 1 [P]: the wave
+    /// that leaves the pendant goes on into the purchase cable; 0 makes the
+    /// terminals reflect it whole (the model before issue 15). Ignored
+    /// without the gear.
+    pub lead_radiation: f64,
     /// Gravitational acceleration magnitude along -z, m/s2.
     pub gravity: f64,
     /// Time spent at initialization settling the pendant onto its supports
@@ -173,6 +180,7 @@ impl Default for CableParams {
             contact_thickness_factor: 1.0,
             axial_damping: 0.05,
             mass_damping: 0.0,
+            lead_radiation: 1.0,
             gravity: STANDARD_GRAVITY,
             settle_time: 0.5,
             max_substep: 1e-4,
@@ -228,6 +236,7 @@ impl CableParams {
             return Err(UnitError::parameter("axial_damping", self.axial_damping, "0 <= xi < 1"));
         }
         non_negative("mass_damping", self.mass_damping, "alpha >= 0 in 1/s")?;
+        non_negative("lead_radiation", self.lead_radiation, "a fraction >= 0 of the purchase cable's impedance")?;
         non_negative("gravity", self.gravity, "an acceleration >= 0 in m/s2")?;
         non_negative("settle_time", self.settle_time, "a time >= 0 in s")?;
         positive("max_substep", self.max_substep, "a positive time in s")?;

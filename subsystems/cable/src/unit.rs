@@ -301,6 +301,7 @@ impl CableCore {
         v.set_real(e.dissipated_tires, l.dissipated_tires);
         v.set_real(e.dissipated_throat, th.dissipated);
         v.set_real(e.created_throat, th.created);
+        v.set_real(e.dissipated_lead, p.lead.dissipated);
         v.set_real(e.work_head, l.work_head);
         for (r, w) in e.work_tires.iter().zip(&l.work_tires) {
             v.set_real(*r, *w);
