@@ -104,6 +104,32 @@ fn assert_point_mass_arrest(extra: &[&str]) {
     assert!(gap < 0.01, "ledger gap {gap}");
     let coupling = s["coupling_energy_error_j"].as_f64().unwrap();
     assert!(coupling.abs() < 1e-3 * supplied, "coupling energy error {coupling} J");
+    // Issue 15's rattle bound: the hook force's rms about its 5 ms mean,
+    // from engagement + 0.2 s to 0.3 s before the stop, below 3 % of its
+    // mean (measured 1.6 %).
+    let ripple = m("hook_force_ripple_fraction");
+    assert!(ripple < 0.03, "hook force ripple {:.2} %", 100.0 * ripple);
+}
+
+/// Regression for the trapped standing waves (issue 15): the gear lumped
+/// the purchase cable as a massless lead, so a wave leaving the pendant was
+/// reflected whole at its terminal and the legs rang at their quarter-wave
+/// 42 Hz and odd harmonics through the arrest: the hook force's ripple
+/// about its 5 ms mean was 8.3 % here and the raw peak 1.09 MN against
+/// 0.83 MN. With the purchase cable's impedance at the terminals
+/// (`cable.lead_radiation = 1`, the default) it is 1.6 %; with them
+/// reflecting (0) it must come back above 5 %, or the ripple metric would
+/// not see what it is there to see.
+#[test]
+fn reflecting_terminals_trap_the_pendant_s_standing_waves() {
+    let out = tempfile::tempdir().unwrap();
+    assert!(run_arrest(out.path(), &["--set", "cable.lead_radiation=0"]).success(), "the arrest run failed");
+    let s = summary(out.path());
+    let ripple = metric(&s, "hook_force_ripple_fraction");
+    println!("ripple with reflecting terminals: {:.2} %", 100.0 * ripple);
+    assert!(ripple > 0.05, "hook force ripple {:.2} %", 100.0 * ripple);
+    let peak = metric(&s, "peak_hook_force_n");
+    assert!(peak > 1.0e6, "peak hook force {peak} N");
 }
 
 /// A pendant ten times past its breaking strength stops the run (the model

@@ -18,7 +18,7 @@
 //! with a force Z v and sends nothing back. A dashpot Z on the lead's
 //! stretch rate (the node's velocity along the lead minus the payout rate)
 //! is that line above the lead's corner frequency c / L (the lead spring
-//! EA / L is softer than the dashpot there: 55 Hz at 10 m of payout), and a
+//! EA / L is softer than the dashpot there: 43 Hz at 10 m of payout), and a
 //! spring, as before, below it: the quasi-static load path is the same. The
 //! energy the waves carry into the purchase cable is this dashpot's ledger
 //! line. The model keeps no wave that would come back from the engine end

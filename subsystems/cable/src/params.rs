@@ -110,7 +110,11 @@ pub struct CableParams {
     /// (cable-sheave practice, used for the deck too).
     pub deck: ContactParams,
     /// Hook-cable contact. Default k 1e8 N/m [E] (0.1 m / dt^2 at 0.22 kg and
-    /// 1.5e-5 s), xi 0.1 [E], mu 0.2 [S] (dynamic cable-sheave friction).
+    /// 1.5e-5 s), xi 0.2 [S/M] (LS-DYNA's contact damping, "typical 10 to
+    /// 20 % of critical", LSTC FAQ; the top of that range because at 0.1
+    /// hook-fe's head rings at 2.2 kHz against the quiet held pendant and
+    /// its exchange creates 16 kJ, docs/calibration.md), mu 0.2 [S]
+    /// (dynamic cable-sheave friction).
     pub hook: ContactParams,
     /// Fastest slide of the caught pendant's centre over the hook's
     /// surface with the sliding throat contact (contact/throat.rs), m/s; 0
@@ -173,7 +177,7 @@ impl Default for CableParams {
             support_stiffness: 2e5,
             support_damping: 300.0,
             deck: ContactParams { stiffness: 1e7, damping_ratio: 0.2, friction: 0.3 },
-            hook: ContactParams { stiffness: 1e8, damping_ratio: 0.1, friction: 0.2 },
+            hook: ContactParams { stiffness: 1e8, damping_ratio: 0.2, friction: 0.2 },
             throat_slide_speed: 0.0,
             tire: ContactParams { stiffness: 2e6, damping_ratio: 0.3, friction: 0.5 },
             contact_thickness: 5e-3,

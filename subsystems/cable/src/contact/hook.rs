@@ -279,7 +279,8 @@ mod tests {
     use tailhook_interfaces::contact_geometry::Capsule;
     use tailhook_mechanics::contact::NormalLaw;
 
-    /// The hook contact's default law (k 1e8 N/m, xi 0.1, mu 0.2).
+    /// A hook contact law (k 1e8 N/m, xi 0.1, mu 0.2: the default before
+    /// issue 15 raised xi to 0.2; these tests check the law, not the value).
     fn law() -> PenaltyContact {
         PenaltyContact {
             normal: NormalLaw { stiffness: 1e8, thickness: 5e-3, thickness_factor: 1.0, damping_ratio: 0.1 },
