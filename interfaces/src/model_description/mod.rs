@@ -179,6 +179,16 @@ impl ModelDescription {
         if self.co_simulation.model_identifier.is_empty() {
             return err("CoSimulation modelIdentifier is empty".into());
         }
+        if !is_c_identifier(&self.co_simulation.model_identifier) {
+            // The standard makes it a C identifier (the binary's file name and
+            // the functions' prefix); anything else could name a path, and
+            // "../../x" loaded a library outside the FMU (issue 16).
+            return err(format!(
+                "CoSimulation modelIdentifier \"{}\" is not a C identifier (a letter or _, then letters, \
+                 digits or _)",
+                self.co_simulation.model_identifier
+            ));
+        }
         let mut names = std::collections::HashSet::new();
         let mut refs = std::collections::HashSet::new();
         for v in &self.variables {
@@ -284,4 +294,11 @@ impl fmt::Display for Variability {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         f.write_str(xml::variability_str(*self))
     }
+}
+
+/// Whether `s` is a C identifier: a letter or `_`, then letters, digits or `_`.
+pub fn is_c_identifier(s: &str) -> bool {
+    let mut chars = s.chars();
+    chars.next().is_some_and(|c| c.is_ascii_alphabetic() || c == '_')
+        && chars.all(|c| c.is_ascii_alphanumeric() || c == '_')
 }
