@@ -10,6 +10,7 @@ pub mod algorithm;
 pub mod audit;
 pub mod converge;
 pub mod figures;
+pub mod interrupt;
 pub mod ledger;
 pub mod limits;
 pub mod metrics;

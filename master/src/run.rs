@@ -34,6 +34,8 @@ pub struct RunOptions {
 pub struct RunOutcome {
     pub summary: Value,
     pub failure: Option<UnitFailure>,
+    /// The signal that stopped the run early (crate::interrupt), if one did.
+    pub interrupted: Option<i32>,
     pub summary_path: PathBuf,
     pub recording_path: PathBuf,
 }
@@ -107,6 +109,19 @@ pub fn run(scenario: &Scenario, opts: &RunOptions) -> Result<RunOutcome, RunErro
         move |source| RunError::Io { path, source }
     };
     std::fs::create_dir_all(&opts.out_dir).map_err(io(&opts.out_dir))?;
+    let summary_path = opts.out_dir.join("summary.json");
+    let csv_wanted = opts.csv || scenario.spec.record.csv;
+    clear_previous_run(&opts.out_dir, csv_wanted).map_err(io(&opts.out_dir))?;
+    // A run folder says from the start what is in it: a run that dies
+    // leaves "running" here, never the previous run's "completed".
+    let running = json!({
+        "scenario": scenario.file.display().to_string(),
+        "description": scenario.spec.description,
+        "status": "running",
+        "stop_time": scenario.spec.master.stop_time,
+        "recording": "recording.mcap",
+    });
+    write_atomically(&summary_path, &running).map_err(io(&summary_path))?;
     let recording_path = opts.out_dir.join("recording.mcap");
     let master = &scenario.spec.master;
     let mut meta = BTreeMap::new();
@@ -121,7 +136,7 @@ pub fn run(scenario: &Scenario, opts: &RunOptions) -> Result<RunOutcome, RunErro
     let scene = Scene::resolve(&scenario.spec.scene, &sys, &scenario.file)?;
     let mut observers: Vec<Box<dyn Observer>> =
         vec![Box::new(McapRecorder::create(&recording_path, meta, scene).map_err(io(&recording_path))?)];
-    if opts.csv || scenario.spec.record.csv {
+    if csv_wanted {
         let p = opts.out_dir.join("recording.csv");
         observers.push(Box::new(CsvRecorder::create(&p).map_err(io(&p))?));
     }
@@ -139,6 +154,7 @@ pub fn run(scenario: &Scenario, opts: &RunOptions) -> Result<RunOutcome, RunErro
     let mut steps_taken = 0u64;
     let mut simulated_until = clock.start;
     let mut io_error = None;
+    let mut interrupted = None;
     let mut failure = sys.initialize(&clock).err();
     let t0 = Clock::seconds(clock.start);
     let rolls_back = algo.needs_rollback() || control.is_some() || (master.extrapolation >= 2 && sys.can_roll_back());
@@ -171,6 +187,10 @@ pub fn run(scenario: &Scenario, opts: &RunOptions) -> Result<RunOutcome, RunErro
         let mut states = Vec::new();
         let mut t = clock.start;
         while t < clock.stop {
+            if let Some(signal) = crate::interrupt::pending() {
+                interrupted = Some(signal);
+                break;
+            }
             let wanted = control.as_ref().map_or(clock.step, |c| c.proposal());
             let h = wanted.min(clock.stop - t).min(next_record - t);
             let (ts, hs) = (Clock::seconds(t), Clock::seconds(h));
@@ -254,8 +274,13 @@ pub fn run(scenario: &Scenario, opts: &RunOptions) -> Result<RunOutcome, RunErro
         "scenario": scenario.file.display().to_string(),
         "scenario_path": std::path::absolute(&scenario.file).ok().map(|p| p.display().to_string()),
         "description": scenario.spec.description,
-        "status": if failure.is_none() { "completed" } else { "failed" },
+        "status": match (&failure, interrupted) {
+            (Some(_), _) => "failed",
+            (None, Some(_)) => "interrupted",
+            (None, None) => "completed",
+        },
         "failure": failure.as_ref().map(|f| json!({"unit": f.unit, "time": f.time, "message": f.message})),
+        "interrupted": interrupted.map(|s| json!({"signal": crate::interrupt::name(s), "time": Clock::seconds(simulated_until)})),
         "algorithm": algo.name(),
         "extrapolation": master.extrapolation,
         "start_time": master.start_time,
@@ -275,10 +300,35 @@ pub fn run(scenario: &Scenario, opts: &RunOptions) -> Result<RunOutcome, RunErro
         "step_control": control.as_ref().map(StepControl::report),
         "recording": "recording.mcap",
     });
-    let summary_path = opts.out_dir.join("summary.json");
-    let text = serde_json::to_string_pretty(&summary).expect("a JSON value always serializes");
-    std::fs::write(&summary_path, text + "\n").map_err(io(&summary_path))?;
-    Ok(RunOutcome { summary, failure, summary_path, recording_path })
+    write_atomically(&summary_path, &summary).map_err(io(&summary_path))?;
+    Ok(RunOutcome { summary, failure, interrupted, summary_path, recording_path })
+}
+
+/// Writes `value` to `path` through a temporary file renamed over it, so
+/// that a reader sees the old summary or the new one, never half of one.
+fn write_atomically(path: &std::path::Path, value: &Value) -> std::io::Result<()> {
+    let text = serde_json::to_string_pretty(value).expect("a JSON value always serializes") + "\n";
+    let partial = path.with_extension("json.partial");
+    std::fs::write(&partial, text)?;
+    std::fs::rename(&partial, path)
+}
+
+/// Removes what an earlier run left in `out` that this one would not
+/// replace: its CSV (when this run writes none) and its plots, so a folder
+/// never mixes two runs' files (issue 16: a run that died left the previous
+/// run's summary and plots beside its own truncated recording).
+fn clear_previous_run(out: &std::path::Path, csv: bool) -> std::io::Result<()> {
+    let remove_file = |p: std::path::PathBuf| match std::fs::remove_file(p) {
+        Err(e) if e.kind() != std::io::ErrorKind::NotFound => Err(e),
+        _ => Ok(()),
+    };
+    if !csv {
+        remove_file(out.join("recording.csv"))?;
+    }
+    match std::fs::remove_dir_all(out.join("plots")) {
+        Err(e) if e.kind() != std::io::ErrorKind::NotFound => Err(e),
+        _ => Ok(()),
+    }
 }
 
 fn progress_bar(wanted: bool, steps: u64) -> indicatif::ProgressBar {

@@ -216,6 +216,18 @@ fn parallel_jacobi_is_bit_identical_to_serial() {
     }
 }
 
+/// Regression (issue 16, item 9): `master.threads = 100000` spawned 17,000
+/// spinning threads. A pool never has more workers than the scenario has
+/// units (two here), and the run is the serial one.
+#[test]
+fn jacobi_threads_are_capped_at_the_unit_count() {
+    let text = two_mass_scenario("jacobi", 1, 1e-3, 0.1).replace("[master]\n", "[master]\nthreads = 100000\n");
+    let d = tempfile::tempdir().unwrap();
+    let out = run_text(d.path(), &text).unwrap();
+    assert!(out.failure.is_none());
+    assert_eq!(out.summary["algorithm_report"]["threads"], 2, "{}", out.summary["algorithm_report"]);
+}
+
 fn bouncing(extra_master: &str, macro_step: f64) -> (f64, u64, serde_json::Value) {
     let base = std::fs::read_to_string(
         tailhook_tests::workspace_root().join("scenarios/verification/bouncing_point_mass.toml"),

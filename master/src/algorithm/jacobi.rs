@@ -63,6 +63,10 @@ impl Algorithm for Jacobi {
         "jacobi"
     }
 
+    fn report(&self) -> serde_json::Value {
+        serde_json::json!({ "threads": self.pool.as_ref().map_or(1, |p| p.current_num_threads()) })
+    }
+
     fn start(&mut self, sys: &mut System, t0: f64) -> Result<(), UnitFailure> {
         self.coupler.start(sys, t0);
         Ok(())

@@ -55,7 +55,9 @@ pub trait Algorithm: Send {
 pub fn from_spec(spec: &MasterSpec, sys: &System) -> Box<dyn Algorithm> {
     let order = usize::from(spec.extrapolation);
     match spec.algorithm {
-        AlgorithmKind::Jacobi => Box::new(Jacobi::new(order, spec.threads())),
+        // More workers than units only spin (issue 16: `threads = 100000`
+        // spawned 17,000 spinning threads).
+        AlgorithmKind::Jacobi => Box::new(Jacobi::new(order, spec.threads().min(sys.units.len().max(1)))),
         AlgorithmKind::GaussSeidel => {
             let sequence = match &spec.order {
                 Some(names) => names

@@ -186,7 +186,7 @@ pub struct MasterSpec {
     #[serde(default)]
     pub order: Option<Vec<String>>,
     /// Jacobi worker threads: 1 (default) steps units in the master's thread,
-    /// 0 uses one per core.
+    /// 0 uses one per core; never more than the scenario has units.
     #[serde(default)]
     pub threads: Option<usize>,
     /// Settings of the iterative algorithm (`[master.iteration]`).

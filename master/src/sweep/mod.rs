@@ -105,6 +105,11 @@ fn one_run(sweep: &Sweep, r: &RunSpec, metrics: &[String], out: &Path, verbosity
     let values = r.values.iter().map(value_cell).collect();
     let mut row =
         Row { index: r.index, values, status: "ok", message: String::new(), cells: vec![String::new(); metrics.len()] };
+    if let Some(signal) = crate::interrupt::pending() {
+        row.status = "interrupted";
+        row.message = format!("not started: the sweep was interrupted by {}", crate::interrupt::name(signal));
+        return row;
+    }
     let scenario = match load_with(&sweep.scenario, &sweep.edits(r)) {
         Ok(s) => s,
         Err(e) => {
@@ -120,6 +125,13 @@ fn one_run(sweep: &Sweep, r: &RunSpec, metrics: &[String], out: &Path, verbosity
             if let Some(f) = &outcome.failure {
                 row.status = "failed";
                 row.message = f.to_string();
+            } else if let Some(signal) = outcome.interrupted {
+                row.status = "interrupted";
+                row.message = format!(
+                    "interrupted by {} at t = {} s",
+                    crate::interrupt::name(signal),
+                    outcome.summary["simulated_time_s"]
+                );
             }
             let s = &outcome.summary;
             for (cell, name) in row.cells.iter_mut().zip(metrics) {

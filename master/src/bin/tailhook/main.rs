@@ -119,6 +119,8 @@ enum SweepAction {
 pub enum Outcome {
     Done,
     RunFailed,
+    /// Stopped by this signal (SIGINT, SIGTERM) with its results kept.
+    Interrupted(i32),
 }
 
 fn main() -> ExitCode {
@@ -130,6 +132,11 @@ fn main() -> ExitCode {
     } else {
         tailhook_interfaces::import::Verbosity::Warnings
     };
+    if matches!(cli.command, Command::Run { .. } | Command::Sweep { .. }) {
+        if let Err(e) = tailhook_master::interrupt::install() {
+            eprintln!("warning: {e}; Ctrl-C will end the run without its summary");
+        }
+    }
     let result = match cli.command {
         Command::Run { scenario, out, set, csv } => run::main(scenario, out, &set, csv, cli.quiet, verbosity),
         Command::Check { scenario, set } => check::main(&scenario, &set, cli.quiet),
@@ -150,6 +157,7 @@ fn main() -> ExitCode {
     match result {
         Ok(Outcome::Done) => ExitCode::SUCCESS,
         Ok(Outcome::RunFailed) => ExitCode::from(1),
+        Ok(Outcome::Interrupted(signal)) => ExitCode::from(tailhook_master::interrupt::exit_status(signal)),
         Err(message) => {
             eprintln!("error: {message}");
             ExitCode::from(2)

@@ -40,6 +40,16 @@ pub fn main(
         csv,
     };
     let outcome = tailhook_master::run(&scenario, &opts).map_err(|e| e.to_string())?;
+    if let Some(signal) = outcome.interrupted {
+        eprintln!(
+            "interrupted by {} at t = {} s: the recording up to then is in {} (summary: {}, status \"interrupted\")",
+            tailhook_master::interrupt::name(signal),
+            outcome.summary["simulated_time_s"],
+            outcome.recording_path.display(),
+            outcome.summary_path.display()
+        );
+        return Ok(Outcome::Interrupted(signal));
+    }
     if let Some(f) = &outcome.failure {
         eprintln!("run failed: {f}");
         eprintln!(

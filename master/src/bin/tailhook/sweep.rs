@@ -49,6 +49,13 @@ pub fn main(
             Err(e) => eprintln!("warning: {e}"),
         }
     }
+    if let Some(signal) = tailhook_master::interrupt::pending() {
+        eprintln!(
+            "interrupted by {}: the table has every run, those not finished marked `interrupted`",
+            tailhook_master::interrupt::name(signal)
+        );
+        return Ok(Outcome::Interrupted(signal));
+    }
     Ok(if m.failed > 0 { Outcome::RunFailed } else { Outcome::Done })
 }
 

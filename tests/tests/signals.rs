@@ -1,0 +1,133 @@
+//! Ctrl-C and SIGTERM keep what a run computed (issue 16, item 1): the run
+//! stops at the end of its macro step, finishes its recording, writes
+//! summary.json with `status = "interrupted"` and exits 130 / 143; a sweep
+//! stops launching runs and still writes its table. Regression: with no
+//! handler the engagement run interrupted at 2 s kept no summary and an
+//! MCAP without its footer, messages only to 1.12 s.
+
+use std::path::Path;
+use std::process::{Child, Command, Stdio};
+use std::time::{Duration, Instant};
+use tailhook_tests::{ensure_plugins, mcap_summary, read_mcap, tailhook_binary, workspace_root};
+
+fn summary(path: &Path) -> Option<serde_json::Value> {
+    serde_json::from_str(&std::fs::read_to_string(path).ok()?).ok()
+}
+
+/// Waits until `file` shows the run stepping (summary "running" and a
+/// recording of more than `bytes`), at most 120 s.
+fn wait_for_progress(out: &Path, bytes: u64) {
+    let start = Instant::now();
+    loop {
+        let running = summary(&out.join("summary.json")).is_some_and(|s| s["status"] == "running");
+        let size = std::fs::metadata(out.join("recording.mcap")).map_or(0, |m| m.len());
+        if running && size > bytes {
+            return;
+        }
+        assert!(start.elapsed() < Duration::from_secs(120), "the run never got going");
+        std::thread::sleep(Duration::from_millis(100));
+    }
+}
+
+fn send(child: &Child, signal: &str) {
+    let status = Command::new("kill").arg(format!("-{signal}")).arg(child.id().to_string()).status().unwrap();
+    assert!(status.success(), "kill -{signal} failed");
+}
+
+fn spawn(args: &[&str]) -> Child {
+    ensure_plugins();
+    Command::new(tailhook_binary())
+        .args(args)
+        .current_dir(workspace_root())
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .spawn()
+        .unwrap()
+}
+
+/// The engagement run (3.5 s simulated, several seconds of wall time here)
+/// interrupted once it records: exit status `code`, the summary says who
+/// stopped it and when, the MCAP has its summary section and footer, and
+/// its last message is within one record interval (2 ms) of that time.
+fn interrupt_run(signal: &str, code: i32) {
+    let d = tempfile::tempdir().unwrap();
+    let out = d.path().join("run");
+    let mut child = spawn(&["--quiet", "run", "scenarios/paper/engagement.toml", "--out", out.to_str().unwrap()]);
+    wait_for_progress(&out, 200_000);
+    send(&child, signal);
+    let status = child.wait().unwrap();
+    assert_eq!(status.code(), Some(code), "exit status after {signal}");
+    let s = summary(&out.join("summary.json")).expect("summary.json written");
+    assert_eq!(s["status"], "interrupted", "{s}");
+    assert_eq!(s["interrupted"]["signal"], format!("SIG{signal}"), "{s}");
+    let t = s["interrupted"]["time"].as_f64().unwrap();
+    assert!(t > 0.0 && t < 3.5, "interrupted at {t} s");
+    assert_eq!(s["simulated_time_s"].as_f64(), Some(t));
+    mcap_summary(&out.join("recording.mcap"));
+    let last = read_mcap(&out.join("recording.mcap")).iter().map(|(_, time, _)| *time).max().unwrap();
+    let last = last as f64 * 1e-9;
+    assert!((t - last).abs() <= 2e-3 + 1e-9, "last message at {last} s, stopped at {t} s");
+}
+
+#[test]
+fn sigint_keeps_the_run_s_summary_and_recording() {
+    interrupt_run("INT", 130);
+}
+
+#[test]
+fn sigterm_keeps_the_run_s_summary_and_recording() {
+    interrupt_run("TERM", 143);
+}
+
+/// A sweep interrupted in its first run: that run is a row marked
+/// `interrupted`, the runs not started are rows saying so, results.csv and
+/// sweep.json are written, and the sweep exits 130.
+#[test]
+fn an_interrupted_sweep_writes_its_table() {
+    let d = tempfile::tempdir().unwrap();
+    let out = d.path().join("sweep");
+    let mut child = spawn(&[
+        "--quiet",
+        "sweep",
+        "scenarios/paper/sweep_touchdown.toml",
+        "--jobs",
+        "1",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    wait_for_progress(&out.join("runs").join("run-0000"), 100_000);
+    send(&child, "INT");
+    let status = child.wait().unwrap();
+    assert_eq!(status.code(), Some(130));
+    let table = std::fs::read_to_string(out.join("results.csv")).expect("results.csv written");
+    let rows: Vec<&str> = table.lines().skip(1).collect();
+    assert_eq!(rows.len(), 7, "{table}");
+    assert!(rows.iter().all(|r| r.contains("interrupted")), "{table}");
+    assert!(out.join("sweep.json").exists());
+}
+
+/// Regression (issue 16, item 7): a run that died left the previous run's
+/// summary.json (`completed`) and plots beside its own truncated recording.
+/// The summary now says `running` from the start and the old plots are
+/// gone: a run killed outright (SIGKILL, no handler can run) leaves a
+/// folder that says what it holds.
+#[test]
+fn a_killed_run_leaves_no_earlier_run_s_summary_or_plots() {
+    let d = tempfile::tempdir().unwrap();
+    let out = d.path().join("run");
+    let first = Command::new(tailhook_binary())
+        .args(["--quiet", "run", "scenarios/paper/engagement.toml", "--set", "master.stop_time=0.02", "--out"])
+        .arg(&out)
+        .current_dir(workspace_root())
+        .status()
+        .unwrap();
+    assert!(first.success());
+    assert_eq!(summary(&out.join("summary.json")).unwrap()["status"], "completed");
+    assert!(out.join("plots").is_dir(), "the first run drew no plots");
+    let mut child = spawn(&["--quiet", "run", "scenarios/paper/engagement.toml", "--out", out.to_str().unwrap()]);
+    wait_for_progress(&out, 100_000);
+    child.kill().unwrap();
+    child.wait().unwrap();
+    assert_eq!(summary(&out.join("summary.json")).unwrap()["status"], "running");
+    assert!(!out.join("plots").exists(), "the first run's plots are still there");
+}
