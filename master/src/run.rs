@@ -36,6 +36,9 @@ pub struct RunOutcome {
     pub failure: Option<UnitFailure>,
     /// The signal that stopped the run early (crate::interrupt), if one did.
     pub interrupted: Option<i32>,
+    /// Why the recording could not be written (path, OS error, simulated
+    /// time), which stopped the run there.
+    pub recording_failure: Option<String>,
     pub summary_path: PathBuf,
     pub recording_path: PathBuf,
 }
@@ -136,16 +139,32 @@ pub fn run(scenario: &Scenario, opts: &RunOptions) -> Result<RunOutcome, RunErro
     let scene = Scene::resolve(&scenario.spec.scene, &sys, &scenario.file)?;
     let mut observers: Vec<Box<dyn Observer>> =
         vec![Box::new(McapRecorder::create(&recording_path, meta, scene).map_err(io(&recording_path))?)];
+    let mut observer_paths = vec![recording_path.clone()];
     if csv_wanted {
         let p = opts.out_dir.join("recording.csv");
         observers.push(Box::new(CsvRecorder::create(&p).map_err(io(&p))?));
+        observer_paths.push(p);
     }
     let mut master_names = vec!["macro_step_s".to_string()];
     if !audit.is_empty() {
         master_names.extend(audit.signal_names());
     }
-    for o in &mut observers {
-        o.begin(&sys, &master_names).map_err(io(&recording_path))?;
+    // The first write that fails stops the run (issue 16: on a full disk a
+    // run simulated on to its stop time and then exited as bad input, with
+    // neither the OS's cause nor the time).
+    let mut io_error: Option<String> = None;
+    let describe = |k: usize, e: std::io::Error, ticks: i64| {
+        format!(
+            "cannot write {}: {} at t = {} s; the run stopped there",
+            observer_paths[k].display(),
+            with_causes(&e),
+            Clock::seconds(ticks)
+        )
+    };
+    for (k, o) in observers.iter_mut().enumerate() {
+        if let Err(e) = o.begin(&sys, &master_names) {
+            io_error.get_or_insert(describe(k, e, scenario.clock.start));
+        }
     }
 
     let clock = scenario.clock;
@@ -153,7 +172,6 @@ pub fn run(scenario: &Scenario, opts: &RunOptions) -> Result<RunOutcome, RunErro
     let mut control = master.step_control.clone().map(|c| StepControl::new(c, master.extrapolation, clock.step));
     let mut steps_taken = 0u64;
     let mut simulated_until = clock.start;
-    let mut io_error = None;
     let mut interrupted = None;
     let mut failure = sys.initialize(&clock).err();
     let t0 = Clock::seconds(clock.start);
@@ -175,9 +193,9 @@ pub fn run(scenario: &Scenario, opts: &RunOptions) -> Result<RunOutcome, RunErro
             }
             v
         };
-        for o in &mut observers {
+        for (k, o) in observers.iter_mut().enumerate() {
             if let Err(e) = o.record(clock.start, &sys, &master_values(&audit, clock.step)) {
-                io_error.get_or_insert(e);
+                io_error.get_or_insert(describe(k, e, clock.start));
             }
         }
         let bar = progress_bar(opts.progress, (clock.stop - clock.start).max(1) as u64);
@@ -186,7 +204,7 @@ pub fn run(scenario: &Scenario, opts: &RunOptions) -> Result<RunOutcome, RunErro
         let mut next_record = clock.start + clock.record_every;
         let mut states = Vec::new();
         let mut t = clock.start;
-        while t < clock.stop {
+        while t < clock.stop && io_error.is_none() {
             if let Some(signal) = crate::interrupt::pending() {
                 interrupted = Some(signal);
                 break;
@@ -221,9 +239,9 @@ pub fn run(scenario: &Scenario, opts: &RunOptions) -> Result<RunOutcome, RunErro
             metrics.observe(Clock::seconds(t), &sys);
             if t >= next_record || t == clock.stop {
                 next_record += clock.record_every;
-                for o in &mut observers {
+                for (k, o) in observers.iter_mut().enumerate() {
                     if let Err(e) = o.record(t, &sys, &master_values(&audit, h)) {
-                        io_error.get_or_insert(e);
+                        io_error.get_or_insert(describe(k, e, t));
                     }
                 }
             }
@@ -241,13 +259,10 @@ pub fn run(scenario: &Scenario, opts: &RunOptions) -> Result<RunOutcome, RunErro
         bar.finish_and_clear();
         simulated_until = t;
     }
-    for o in &mut observers {
+    for (k, o) in observers.iter_mut().enumerate() {
         if let Err(e) = o.end() {
-            io_error.get_or_insert(e);
+            io_error.get_or_insert(describe(k, e, simulated_until));
         }
-    }
-    if let Some(e) = io_error {
-        return Err(RunError::Io { path: opts.out_dir.clone(), source: e });
     }
     let wall_s = wall.elapsed().as_secs_f64();
     let simulated = Clock::seconds(simulated_until - clock.start);
@@ -274,11 +289,12 @@ pub fn run(scenario: &Scenario, opts: &RunOptions) -> Result<RunOutcome, RunErro
         "scenario": scenario.file.display().to_string(),
         "scenario_path": std::path::absolute(&scenario.file).ok().map(|p| p.display().to_string()),
         "description": scenario.spec.description,
-        "status": match (&failure, interrupted) {
-            (Some(_), _) => "failed",
-            (None, Some(_)) => "interrupted",
-            (None, None) => "completed",
+        "status": match (&failure, &io_error, interrupted) {
+            (Some(_), _, _) | (None, Some(_), _) => "failed",
+            (None, None, Some(_)) => "interrupted",
+            (None, None, None) => "completed",
         },
+        "recording_failure": io_error,
         "failure": failure.as_ref().map(|f| json!({"unit": f.unit, "time": f.time, "message": f.message})),
         "interrupted": interrupted.map(|s| json!({"signal": crate::interrupt::name(s), "time": Clock::seconds(simulated_until)})),
         "algorithm": algo.name(),
@@ -301,7 +317,23 @@ pub fn run(scenario: &Scenario, opts: &RunOptions) -> Result<RunOutcome, RunErro
         "recording": "recording.mcap",
     });
     write_atomically(&summary_path, &summary).map_err(io(&summary_path))?;
-    Ok(RunOutcome { summary, failure, interrupted, summary_path, recording_path })
+    Ok(RunOutcome { summary, failure, interrupted, recording_failure: io_error, summary_path, recording_path })
+}
+
+/// An error with the errors that caused it, outermost first ("I/O error
+/// from writing: No space left on device (os error 28)"): the MCAP writer
+/// wraps the OS's error, whose text alone says what the user can act on.
+fn with_causes(e: &(dyn std::error::Error + 'static)) -> String {
+    let mut text = e.to_string();
+    let mut cause = e.source();
+    while let Some(c) = cause {
+        let part = c.to_string();
+        if !text.contains(&part) {
+            text = format!("{text}: {part}");
+        }
+        cause = c.source();
+    }
+    text
 }
 
 /// Writes `value` to `path` through a temporary file renamed over it, so

@@ -131,3 +131,34 @@ fn a_killed_run_leaves_no_earlier_run_s_summary_or_plots() {
     assert_eq!(summary(&out.join("summary.json")).unwrap()["status"], "running");
     assert!(!out.join("plots").exists(), "the first run's plots are still there");
 }
+
+/// Regression (issue 16, item 8): on a full disk the run simulated on to
+/// its stop time and then exited 2 (bad input) with no summary and without
+/// the OS's cause or the time. With recording.mcap a link to /dev/full
+/// (every write: ENOSPC), the run stops at the first failed write, exits
+/// 1, and its summary (written beside it) says `failed` with the path, the
+/// OS error and the simulated time.
+#[test]
+#[cfg(target_os = "linux")]
+fn a_full_disk_stops_the_run_with_the_os_error_and_the_time() {
+    let d = tempfile::tempdir().unwrap();
+    let out = d.path().join("run");
+    std::fs::create_dir_all(&out).unwrap();
+    std::os::unix::fs::symlink("/dev/full", out.join("recording.mcap")).unwrap();
+    ensure_plugins();
+    let run = Command::new(tailhook_binary())
+        .args(["--quiet", "run", "scenarios/paper/landing_roll_0.toml", "--out"])
+        .arg(&out)
+        .current_dir(workspace_root())
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&run.stderr);
+    assert_eq!(run.status.code(), Some(1), "{stderr}");
+    assert!(stderr.contains("recording.mcap") && stderr.contains("No space left on device"), "{stderr}");
+    let s = summary(&out.join("summary.json")).expect("summary.json written");
+    assert_eq!(s["status"], "failed", "{s}");
+    let message = s["recording_failure"].as_str().unwrap();
+    assert!(message.contains("os error 28") && message.contains("at t = "), "{message}");
+    // It stopped at once: far short of the scenario's 1 s.
+    assert!(s["simulated_time_s"].as_f64().unwrap() < 0.5, "{s}");
+}

@@ -28,7 +28,11 @@ pub struct McapRecorder {
 }
 
 fn io_err(e: mcap::McapError) -> std::io::Error {
-    std::io::Error::other(e.to_string())
+    // The OS's error when there is one (ENOSPC, EIO): what the user acts on.
+    match e {
+        mcap::McapError::Io(io) => io,
+        other => std::io::Error::other(other.to_string()),
+    }
 }
 
 impl McapRecorder {

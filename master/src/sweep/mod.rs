@@ -125,6 +125,9 @@ fn one_run(sweep: &Sweep, r: &RunSpec, metrics: &[String], out: &Path, verbosity
             if let Some(f) = &outcome.failure {
                 row.status = "failed";
                 row.message = f.to_string();
+            } else if let Some(m) = &outcome.recording_failure {
+                row.status = "failed";
+                row.message = m.clone();
             } else if let Some(signal) = outcome.interrupted {
                 row.status = "interrupted";
                 row.message = format!(

@@ -40,6 +40,10 @@ pub fn main(
         csv,
     };
     let outcome = tailhook_master::run(&scenario, &opts).map_err(|e| e.to_string())?;
+    if let Some(message) = &outcome.recording_failure {
+        eprintln!("run failed: {message} (summary: {})", outcome.summary_path.display());
+        return Ok(Outcome::RunFailed);
+    }
     if let Some(signal) = outcome.interrupted {
         eprintln!(
             "interrupted by {} at t = {} s: the recording up to then is in {} (summary: {}, status \"interrupted\")",
