@@ -30,8 +30,14 @@ fn wait_for_progress(out: &Path, bytes: u64) {
 }
 
 fn send(child: &Child, signal: &str) {
-    let status = Command::new("kill").arg(format!("-{signal}")).arg(child.id().to_string()).status().unwrap();
-    assert!(status.success(), "kill -{signal} failed");
+    let number = match signal {
+        "INT" => libc::SIGINT,
+        "TERM" => libc::SIGTERM,
+        other => panic!("no signal {other} here"),
+    };
+    // SAFETY: kill(2) on our own child's pid, which it has not reaped yet.
+    let sent = unsafe { libc::kill(child.id() as libc::pid_t, number) };
+    assert_eq!(sent, 0, "kill -{signal} failed");
 }
 
 fn spawn(args: &[&str]) -> Child {
