@@ -23,3 +23,19 @@ mod variables;
 
 pub use unit::{InputDerivatives, StepIo, Unit, UnitError, UnitInfo};
 pub use variables::{BooleanRef, IntegerRef, RealRef, StringRef, Values, VariableTable};
+
+/// An error with the errors that caused it, outermost first ("dlopen
+/// failed: /x.so: invalid ELF header"): libraries wrap the operating
+/// system's error, whose text alone says what the user can act on.
+pub fn error_with_causes(e: &(dyn std::error::Error + 'static)) -> String {
+    let mut text = e.to_string();
+    let mut cause = e.source();
+    while let Some(c) = cause {
+        let part = c.to_string();
+        if !text.contains(&part) {
+            text = format!("{text}: {part}");
+        }
+        cause = c.source();
+    }
+    text
+}

@@ -157,7 +157,7 @@ pub fn run(scenario: &Scenario, opts: &RunOptions) -> Result<RunOutcome, RunErro
         format!(
             "cannot write {}: {} at t = {} s; the run stopped there",
             observer_paths[k].display(),
-            with_causes(&e),
+            tailhook_interfaces::error_with_causes(&e),
             Clock::seconds(ticks)
         )
     };
@@ -318,22 +318,6 @@ pub fn run(scenario: &Scenario, opts: &RunOptions) -> Result<RunOutcome, RunErro
     });
     write_atomically(&summary_path, &summary).map_err(io(&summary_path))?;
     Ok(RunOutcome { summary, failure, interrupted, recording_failure: io_error, summary_path, recording_path })
-}
-
-/// An error with the errors that caused it, outermost first ("I/O error
-/// from writing: No space left on device (os error 28)"): the MCAP writer
-/// wraps the OS's error, whose text alone says what the user can act on.
-fn with_causes(e: &(dyn std::error::Error + 'static)) -> String {
-    let mut text = e.to_string();
-    let mut cause = e.source();
-    while let Some(c) = cause {
-        let part = c.to_string();
-        if !text.contains(&part) {
-            text = format!("{text}: {part}");
-        }
-        cause = c.source();
-    }
-    text
 }
 
 /// Writes `value` to `path` through a temporary file renamed over it, so

@@ -175,6 +175,19 @@ fn negative_stop_time_is_refused() {
     assert_mentions(&e, &["key `master.stop_time`", "expected a time >= 0 s, got -2"]);
 }
 
+/// Regression (issue 16, item 12): a stop time past the clock's range was
+/// "not a whole number of nanoseconds", and a 1e-300 s step printed as 300
+/// digits.
+#[test]
+fn out_of_range_and_tiny_times_are_refused_in_readable_terms() {
+    let d = tempfile::tempdir().unwrap();
+    let e = error_of(d.path(), &GOOD.replace("stop_time = 0.1", "stop_time = 1e30"));
+    assert_mentions(&e, &["key `master.stop_time`", "1e30 s is beyond the clock's range"]);
+    let e = error_of(d.path(), &GOOD.replace("macro_step = 1e-3", "macro_step = 1e-300"));
+    assert_mentions(&e, &["key `master.macro_step`", "1e-300 s is shorter than 1 ns"]);
+    assert!(e.len() < 200, "{e}");
+}
+
 #[test]
 fn extrapolation_order_above_two_is_refused() {
     let d = tempfile::tempdir().unwrap();

@@ -133,3 +133,28 @@ fn model_identifier_with_a_path_is_refused() {
     let e = Fmu::open(&folder).unwrap_err().to_string();
     assert!(e.contains("\"../../damped_oscillator\" is not a C identifier"), "{e}");
 }
+
+/// Regression (issue 16, item 12): a library the loader refuses said only
+/// "dlopen failed"; the loader's own reason is now part of the message.
+#[test]
+fn a_library_that_will_not_load_says_why() {
+    let d = tempfile::tempdir().unwrap();
+    let bad = d.path().join(format!("not_a_library.{}", std::env::consts::DLL_EXTENSION));
+    std::fs::write(&bad, b"not a library").unwrap();
+    let e = Fmu::open(&bad).unwrap_err().to_string();
+    assert!(e.contains("not_a_library") && e.contains("dlopen failed: "), "{e}");
+    assert!(e.len() > e.find("dlopen failed: ").unwrap() + 20, "no reason given: {e}");
+}
+
+/// Regression (issue 16, item 12): an error about a file inside an .fmu
+/// named the temporary folder it had been unpacked into, deleted by the
+/// time the user read it; it names the archive and the entry now.
+#[test]
+fn an_archive_without_a_model_description_names_the_archive() {
+    let d = tempfile::tempdir().unwrap();
+    let fmu = d.path().join("empty.fmu");
+    archive(&fmu, &[("other.txt", b"x")], false, false);
+    let e = Fmu::open(&fmu).unwrap_err().to_string();
+    assert!(e.contains("empty.fmu") && e.contains("the archive's modelDescription.xml"), "{e}");
+    assert!(!e.contains("tailhook-fmu-"), "names the temporary folder: {e}");
+}

@@ -57,7 +57,7 @@ impl Api {
         // SAFETY: loading a library runs its initializers; an FMU is trusted code
         // by the nature of co-simulation, as with any FMI importer.
         let library = unsafe { libloading::Library::new(name) }
-            .map_err(|e| ImportError::Load { path: path.into(), message: e.to_string() })?;
+            .map_err(|e| ImportError::Load { path: path.into(), message: crate::error_with_causes(&e) })?;
         macro_rules! sym {
             ($name:literal) => {{
                 // SAFETY: the symbol is declared by the FMI 2.0 standard with this signature.

@@ -99,9 +99,17 @@ impl Fmu {
         unpacked: Option<Arc<tempfile::TempDir>>,
     ) -> Result<Self, ImportError> {
         let xml_path = folder.join("modelDescription.xml");
+        // Inside an .fmu the file is an archive entry: the temporary folder
+        // it would have been unpacked to is gone by the time anyone reads
+        // the message.
+        let shown = if unpacked.is_some() {
+            "the archive's modelDescription.xml".into()
+        } else {
+            xml_path.display().to_string()
+        };
         let text = std::fs::read_to_string(&xml_path).map_err(|e| ImportError::Description {
             path: source.into(),
-            message: format!("cannot read {}: {e}", xml_path.display()),
+            message: format!("cannot read {shown}: {e}"),
         })?;
         let model = model_description::parse(&text)
             .map_err(|e| ImportError::Description { path: source.into(), message: e.0 })?;

@@ -303,16 +303,14 @@ fn check_master(spec: &ScenarioSpec, file: &Path) -> Result<Clock, ScenarioError
         }
         for (key, x) in [("min_step", sc.min_step), ("max_step", sc.max_step)] {
             if Clock::ticks(x).is_none_or(|t| t < 1) {
-                return Err(err(&format!("step_control.{key}"), format!("{x} s is not a whole number of nanoseconds")));
+                return Err(err(&format!("step_control.{key}"), not_a_clock_time(x)));
             }
         }
     }
-    let ticks = |key: &str, x: f64| {
-        Clock::ticks(x).ok_or_else(|| err(key, format!("{x} s is not a whole number of nanoseconds")))
-    };
+    let ticks = |key: &str, x: f64| Clock::ticks(x).ok_or_else(|| err(key, not_a_clock_time(x)));
     let step = ticks("macro_step", m.macro_step)?;
     if step == 0 {
-        return Err(err("macro_step", format!("{} s is shorter than 1 ns", m.macro_step)));
+        return Err(err("macro_step", format!("{} s is shorter than 1 ns", short_number(m.macro_step))));
     }
     let start = ticks("start_time", m.start_time)?;
     let stop = ticks("stop_time", m.stop_time)?;
@@ -375,6 +373,25 @@ fn check_names(spec: &ScenarioSpec, file: &Path) -> Result<(), ScenarioError> {
         }
     }
     Ok(())
+}
+
+/// A number as a person reads it: plain when short, else in exponent form
+/// (issue 16: 1e-300 printed as 300 digits).
+fn short_number(x: f64) -> String {
+    let plain = x.to_string();
+    if plain.len() <= 12 { plain } else { format!("{x:e}") }
+}
+
+/// Why `x` (s) is no time of the master's clock: whole nanoseconds in an
+/// i64, so at most about 9.2e9 s (292 years) either way.
+fn not_a_clock_time(x: f64) -> String {
+    if !x.is_finite() {
+        format!("{x} is not a finite time")
+    } else if (x * 1e9).abs() >= 9.0e18 {
+        format!("{} s is beyond the clock's range (whole nanoseconds up to about 9.2e9 s)", short_number(x))
+    } else {
+        format!("{} s is not a whole number of nanoseconds", short_number(x))
+    }
 }
 
 #[cfg(test)]
