@@ -437,6 +437,7 @@ impl Metrics {
                     }
                     if m.trigger.is_some_and(|t0| t >= t0 + m.window) {
                         m.history.push_back((t, x));
+                        m.seen = true;
                     }
                 }
                 MetricKind::DescentAfter => {
@@ -460,11 +461,8 @@ impl Metrics {
     pub fn to_json(&self) -> Map<String, Value> {
         self.items
             .iter()
-            .filter_map(|m| match m.kind {
-                MetricKind::Ripple => ripple(m).map(|r| (m.name.clone(), json!(r))),
-                _ => None,
-            })
-            .chain(self.items.iter().filter(|m| m.seen && m.kind != MetricKind::Ripple).map(|m| {
+            .filter(|m| m.seen)
+            .filter_map(|m| {
                 let v = match m.kind {
                     MetricKind::TimeOfMax | MetricKind::TimeOfMaxWithin => json!(m.time),
                     MetricKind::DescentAfter => json!(m.start.unwrap_or(m.value) - m.value),
@@ -472,10 +470,11 @@ impl Metrics {
                         json!(m.maxima)
                     }
                     MetricKind::Label => json!(m.labels[m.value.round() as usize - 1]),
+                    MetricKind::Ripple => json!(ripple(m)?),
                     _ => json!(m.value),
                 };
-                (m.name.clone(), v)
-            }))
+                Some((m.name.clone(), v))
+            })
             .collect()
     }
 }
@@ -485,13 +484,14 @@ impl Metrics {
 /// record's ends) over the samples up to before_stop before the last, as
 /// a fraction of their mean; None without samples or with a zero mean.
 fn ripple(m: &Metric) -> Option<f64> {
-    let samples: Vec<(f64, f64)> = m.history.iter().copied().collect();
-    let t_end = samples.last()?.0 - m.before_stop;
-    let mut prefix = Vec::with_capacity(samples.len() + 1);
-    prefix.push(0.0);
-    for (_, x) in &samples {
-        prefix.push(prefix.last().copied().unwrap_or(0.0) + x);
-    }
+    let samples = &m.history;
+    let t_end = samples.back()?.0 - m.before_stop;
+    let prefix: Vec<f64> = std::iter::once(0.0)
+        .chain(samples.iter().scan(0.0, |sum, &(_, x)| {
+            *sum += x;
+            Some(*sum)
+        }))
+        .collect();
     let half = 0.5 * m.average;
     let (mut lo, mut hi) = (0, 0);
     let (mut sum, mut squares, mut count) = (0.0, 0.0, 0usize);
