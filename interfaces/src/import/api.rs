@@ -45,6 +45,9 @@ pub(crate) struct Api {
     pub get_integer_status: fmi2GetIntegerStatusTYPE,
     pub get_boolean_status: fmi2GetBooleanStatusTYPE,
     pub get_string_status: fmi2GetStringStatusTYPE,
+    /// Set when any instance of this library returned fmi2Fatal: from then
+    /// on no function of it is called (FMI 2.0 section 2.1.3).
+    pub fatal: std::sync::atomic::AtomicBool,
     model_description: Option<unsafe extern "C" fn() -> *const c_char>,
     _library: libloading::Library,
 }
@@ -101,6 +104,7 @@ impl Api {
             get_integer_status: sym!("fmi2GetIntegerStatus"),
             get_boolean_status: sym!("fmi2GetBooleanStatus"),
             get_string_status: sym!("fmi2GetStringStatus"),
+            fatal: std::sync::atomic::AtomicBool::new(false),
             // SAFETY: tailhook's own extension, `const char* (void)`, absent in third-party FMUs.
             model_description: unsafe { library.get(b"tailhook_model_description") }.ok().map(|s| *s),
             _library: library,

@@ -6,6 +6,7 @@
 //! fmi2FreeInstance happen on drop (after the last [`FmuState`] of it is gone).
 
 use super::api::Api;
+use super::discipline::Discipline;
 use super::logger::{LogBook, LogEnv, LogRecord, Verbosity, logger_callback};
 use crate::fmi2::*;
 use std::ffi::{CStr, CString, c_int};
@@ -32,6 +33,7 @@ struct Handle {
     api: Arc<Api>,
     component: fmi2Component,
     initialized: AtomicBool,
+    discipline: Discipline,
     // The unit may keep these pointers for its lifetime: they live as long as it does.
     _callbacks: Box<fmi2CallbackFunctions>,
     _env: Box<LogEnv>,
@@ -47,8 +49,13 @@ unsafe impl Sync for Handle {}
 
 impl Drop for Handle {
     fn drop(&mut self) {
+        // After fmi2Fatal nothing may be called, not even fmi2FreeInstance:
+        // the instance is leaked on purpose. After fmi2Error only freeing is.
+        if self.api.fatal.load(Ordering::Acquire) {
+            return;
+        }
         unsafe {
-            if self.initialized.load(Ordering::Relaxed) {
+            if self.initialized.load(Ordering::Relaxed) && self.discipline.may_terminate(&self.api.fatal) {
                 (self.api.terminate)(self.component);
             }
             (self.api.free_instance)(self.component);
@@ -78,6 +85,9 @@ unsafe impl Send for FmuState {}
 
 impl Drop for FmuState {
     fn drop(&mut self) {
+        if self.handle.api.fatal.load(Ordering::Acquire) {
+            return;
+        }
         unsafe {
             (self.handle.api.free_fmu_state)(self.handle.component, &mut self.ptr);
         }
@@ -126,6 +136,7 @@ impl Instance {
                 api,
                 component,
                 initialized: AtomicBool::new(false),
+                discipline: Discipline::default(),
                 _callbacks: callbacks,
                 _env: env,
                 book,
@@ -149,8 +160,23 @@ impl Instance {
         self.handle.book.records.lock().map(|r| r.clone()).unwrap_or_default()
     }
 
+    /// Refuses a call the FMI 2.0 state machine no longer allows (see
+    /// [`Discipline`]), without calling the unit.
+    fn admit(&self, function: &'static str) -> Result<(), FmiError> {
+        self.handle.discipline.admit(&self.handle.api.fatal, function).map_err(|refusal| FmiError {
+            function,
+            status: fmi2Status::fmi2Error,
+            log: vec![LogRecord {
+                status: fmi2Status::fmi2Error,
+                category: "tailhook".into(),
+                message: refusal.message(function),
+            }],
+        })
+    }
+
     fn check(&self, function: &'static str, raw: c_int) -> Result<fmi2Status, FmiError> {
         let status = fmi2Status::from_raw(raw);
+        self.handle.discipline.after(&self.handle.api.fatal, function, status);
         if status <= fmi2Status::fmi2Warning {
             Ok(status)
         } else {
@@ -160,6 +186,7 @@ impl Instance {
     }
 
     pub fn setup_experiment(&mut self, tolerance: Option<f64>, start: f64, stop: Option<f64>) -> Result<(), FmiError> {
+        self.admit("fmi2SetupExperiment")?;
         let raw = unsafe {
             (self.api().setup_experiment)(
                 self.c(),
@@ -174,11 +201,13 @@ impl Instance {
     }
 
     pub fn enter_initialization_mode(&mut self) -> Result<(), FmiError> {
+        self.admit("fmi2EnterInitializationMode")?;
         let raw = unsafe { (self.api().enter_initialization_mode)(self.c()) };
         self.check("fmi2EnterInitializationMode", raw).map(drop)
     }
 
     pub fn exit_initialization_mode(&mut self) -> Result<(), FmiError> {
+        self.admit("fmi2ExitInitializationMode")?;
         let raw = unsafe { (self.api().exit_initialization_mode)(self.c()) };
         self.check("fmi2ExitInitializationMode", raw)?;
         self.handle.initialized.store(true, Ordering::Relaxed);
@@ -186,36 +215,42 @@ impl Instance {
     }
 
     pub fn reset(&mut self) -> Result<(), FmiError> {
+        self.admit("fmi2Reset")?;
         let raw = unsafe { (self.api().reset)(self.c()) };
         self.handle.initialized.store(false, Ordering::Relaxed);
         self.check("fmi2Reset", raw).map(drop)
     }
 
     pub fn set_real(&mut self, vr: &[u32], values: &[f64]) -> Result<(), FmiError> {
+        self.admit("fmi2SetReal")?;
         assert_eq!(vr.len(), values.len(), "set_real: one value per reference");
         let raw = unsafe { (self.api().set_real)(self.c(), vr.as_ptr(), vr.len(), values.as_ptr()) };
         self.check("fmi2SetReal", raw).map(drop)
     }
 
     pub fn get_real(&mut self, vr: &[u32], values: &mut [f64]) -> Result<(), FmiError> {
+        self.admit("fmi2GetReal")?;
         assert_eq!(vr.len(), values.len(), "get_real: one value per reference");
         let raw = unsafe { (self.api().get_real)(self.c(), vr.as_ptr(), vr.len(), values.as_mut_ptr()) };
         self.check("fmi2GetReal", raw).map(drop)
     }
 
     pub fn set_integer(&mut self, vr: &[u32], values: &[i32]) -> Result<(), FmiError> {
+        self.admit("fmi2SetInteger")?;
         assert_eq!(vr.len(), values.len());
         let raw = unsafe { (self.api().set_integer)(self.c(), vr.as_ptr(), vr.len(), values.as_ptr()) };
         self.check("fmi2SetInteger", raw).map(drop)
     }
 
     pub fn get_integer(&mut self, vr: &[u32], values: &mut [i32]) -> Result<(), FmiError> {
+        self.admit("fmi2GetInteger")?;
         assert_eq!(vr.len(), values.len());
         let raw = unsafe { (self.api().get_integer)(self.c(), vr.as_ptr(), vr.len(), values.as_mut_ptr()) };
         self.check("fmi2GetInteger", raw).map(drop)
     }
 
     pub fn set_boolean(&mut self, vr: &[u32], values: &[bool]) -> Result<(), FmiError> {
+        self.admit("fmi2SetBoolean")?;
         assert_eq!(vr.len(), values.len());
         let raw_values: Vec<fmi2Boolean> = values.iter().map(|&b| b as fmi2Boolean).collect();
         let raw = unsafe { (self.api().set_boolean)(self.c(), vr.as_ptr(), vr.len(), raw_values.as_ptr()) };
@@ -223,6 +258,7 @@ impl Instance {
     }
 
     pub fn get_boolean(&mut self, vr: &[u32]) -> Result<Vec<bool>, FmiError> {
+        self.admit("fmi2GetBoolean")?;
         let mut raw_values = vec![0; vr.len()];
         let raw = unsafe { (self.api().get_boolean)(self.c(), vr.as_ptr(), vr.len(), raw_values.as_mut_ptr()) };
         self.check("fmi2GetBoolean", raw)?;
@@ -230,6 +266,7 @@ impl Instance {
     }
 
     pub fn set_string(&mut self, vr: &[u32], values: &[&str]) -> Result<(), FmiError> {
+        self.admit("fmi2SetString")?;
         assert_eq!(vr.len(), values.len());
         let owned: Vec<CString> = values.iter().map(|s| CString::new(*s).unwrap_or_default()).collect();
         let ptrs: Vec<fmi2String> = owned.iter().map(|s| s.as_ptr()).collect();
@@ -238,6 +275,7 @@ impl Instance {
     }
 
     pub fn get_string(&mut self, vr: &[u32]) -> Result<Vec<String>, FmiError> {
+        self.admit("fmi2GetString")?;
         let mut ptrs: Vec<fmi2String> = vec![std::ptr::null(); vr.len()];
         let raw = unsafe { (self.api().get_string)(self.c(), vr.as_ptr(), vr.len(), ptrs.as_mut_ptr()) };
         self.check("fmi2GetString", raw)?;
@@ -257,6 +295,7 @@ impl Instance {
 
     /// Sets input derivatives: `order[i]`-th time derivative of input `vr[i]`.
     pub fn set_real_input_derivatives(&mut self, vr: &[u32], order: &[i32], values: &[f64]) -> Result<(), FmiError> {
+        self.admit("fmi2SetRealInputDerivatives")?;
         assert!(vr.len() == order.len() && vr.len() == values.len());
         let raw = unsafe {
             (self.api().set_real_input_derivatives)(self.c(), vr.as_ptr(), vr.len(), order.as_ptr(), values.as_ptr())
@@ -270,6 +309,7 @@ impl Instance {
         order: &[i32],
         values: &mut [f64],
     ) -> Result<(), FmiError> {
+        self.admit("fmi2GetRealOutputDerivatives")?;
         assert!(vr.len() == order.len() && vr.len() == values.len());
         let raw = unsafe {
             (self.api().get_real_output_derivatives)(
@@ -285,12 +325,14 @@ impl Instance {
 
     /// fmi2DoStep from `t` over `h`. `fmi2Discard` is an error too: the master decides.
     pub fn do_step(&mut self, t: f64, h: f64, no_set_state_prior: bool) -> Result<(), FmiError> {
+        self.admit("fmi2DoStep")?;
         let raw = unsafe { (self.api().do_step)(self.c(), t, h, no_set_state_prior as fmi2Boolean) };
         self.check("fmi2DoStep", raw).map(drop)
     }
 
     /// fmi2GetFMUstate.
     pub fn get_state(&mut self) -> Result<FmuState, FmiError> {
+        self.admit("fmi2GetFMUstate")?;
         let mut ptr: fmi2FMUstate = std::ptr::null_mut();
         let raw = unsafe { (self.api().get_fmu_state)(self.c(), &mut ptr) };
         self.check("fmi2GetFMUstate", raw)?;
@@ -299,6 +341,7 @@ impl Instance {
 
     /// fmi2GetFMUstate into an existing state (no allocation).
     pub fn update_state(&mut self, state: &mut FmuState) -> Result<(), FmiError> {
+        self.admit("fmi2GetFMUstate")?;
         self.check_owner(state)?;
         let raw = unsafe { (self.api().get_fmu_state)(self.c(), &mut state.ptr) };
         self.check("fmi2GetFMUstate", raw).map(drop)
@@ -306,6 +349,7 @@ impl Instance {
 
     /// fmi2SetFMUstate.
     pub fn set_state(&mut self, state: &FmuState) -> Result<(), FmiError> {
+        self.admit("fmi2SetFMUstate")?;
         self.check_owner(state)?;
         let raw = unsafe { (self.api().set_fmu_state)(self.c(), state.ptr) };
         self.check("fmi2SetFMUstate", raw).map(drop)
@@ -329,6 +373,7 @@ impl Instance {
 
     /// fmi2SerializedFMUstateSize + fmi2SerializeFMUstate.
     pub fn serialize_state(&mut self, state: &FmuState) -> Result<Vec<u8>, FmiError> {
+        self.admit("fmi2SerializedFMUstateSize")?;
         self.check_owner(state)?;
         let mut size = 0usize;
         let raw = unsafe { (self.api().serialized_fmu_state_size)(self.c(), state.ptr, &mut size) };
@@ -342,6 +387,7 @@ impl Instance {
 
     /// fmi2DeSerializeFMUstate: a state of this instance from bytes.
     pub fn deserialize_state(&mut self, bytes: &[u8]) -> Result<FmuState, FmiError> {
+        self.admit("fmi2DeSerializeFMUstate")?;
         let mut ptr: fmi2FMUstate = std::ptr::null_mut();
         let raw = unsafe {
             (self.api().de_serialize_fmu_state)(self.c(), bytes.as_ptr() as *const fmi2Byte, bytes.len(), &mut ptr)
@@ -352,6 +398,7 @@ impl Instance {
 
     /// fmi2GetRealStatus(fmi2LastSuccessfulTime).
     pub fn last_successful_time(&mut self) -> Result<f64, FmiError> {
+        self.admit("fmi2GetRealStatus")?;
         let mut t = 0.0;
         let raw =
             unsafe { (self.api().get_real_status)(self.c(), fmi2StatusKind::fmi2LastSuccessfulTime as c_int, &mut t) };
@@ -361,6 +408,7 @@ impl Instance {
 
     /// fmi2GetBooleanStatus(fmi2Terminated): whether the unit asked to end the run.
     pub fn terminated(&mut self) -> Result<bool, FmiError> {
+        self.admit("fmi2GetBooleanStatus")?;
         let mut b: fmi2Boolean = FMI2_FALSE;
         let raw = unsafe { (self.api().get_boolean_status)(self.c(), fmi2StatusKind::fmi2Terminated as c_int, &mut b) };
         self.check("fmi2GetBooleanStatus", raw)?;
@@ -369,6 +417,7 @@ impl Instance {
 
     /// fmi2GetStatus(fmi2DoStepStatus): the status of an asynchronous step.
     pub fn do_step_status(&mut self) -> Result<fmi2Status, FmiError> {
+        self.admit("fmi2GetStatus")?;
         let mut st: c_int = 0;
         let raw = unsafe { (self.api().get_status)(self.c(), fmi2StatusKind::fmi2DoStepStatus as c_int, &mut st) };
         self.check("fmi2GetStatus", raw)?;
@@ -378,6 +427,7 @@ impl Instance {
     /// fmi2GetStringStatus(fmi2PendingStatus): the description of a pending
     /// asynchronous step; `None` when the unit has none to give (fmi2Discard).
     pub fn pending_status(&mut self) -> Result<Option<String>, FmiError> {
+        self.admit("fmi2GetStringStatus")?;
         let mut p: fmi2String = std::ptr::null();
         let raw =
             unsafe { (self.api().get_string_status)(self.c(), fmi2StatusKind::fmi2PendingStatus as c_int, &mut p) };
@@ -390,12 +440,14 @@ impl Instance {
 
     /// fmi2CancelStep (an error for synchronous FMUs; exposed for completeness).
     pub fn cancel_step(&mut self) -> Result<(), FmiError> {
+        self.admit("fmi2CancelStep")?;
         let raw = unsafe { (self.api().cancel_step)(self.c()) };
         self.check("fmi2CancelStep", raw).map(drop)
     }
 
     /// fmi2SetDebugLogging for all categories.
     pub fn set_debug_logging(&mut self, on: bool) -> Result<(), FmiError> {
+        self.admit("fmi2SetDebugLogging")?;
         let raw = unsafe { (self.api().set_debug_logging)(self.c(), on as fmi2Boolean, 0, std::ptr::null()) };
         self.check("fmi2SetDebugLogging", raw).map(drop)
     }
@@ -407,6 +459,7 @@ impl Instance {
         knowns: &[u32],
         seed: &[f64],
     ) -> Result<Vec<f64>, FmiError> {
+        self.admit("fmi2GetDirectionalDerivative")?;
         assert_eq!(knowns.len(), seed.len());
         let mut out = vec![0.0; unknowns.len()];
         let raw = unsafe {

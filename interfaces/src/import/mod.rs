@@ -7,6 +7,7 @@
 
 mod api;
 pub mod archive;
+mod discipline;
 mod instance;
 mod logger;
 
