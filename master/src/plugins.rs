@@ -27,7 +27,29 @@ pub fn search_path() -> Vec<PathBuf> {
             }
         }
     }
+    dirs.retain(|d| !world_writable(d));
     dirs
+}
+
+/// Whether anyone may write into `dir` (mode o+w, sticky or not): a library
+/// any user can drop there is not one to load by name. Regression (issue 16,
+/// item 11): a binary in a world-writable temporary folder made the folder
+/// above it a plugin folder.
+pub fn world_writable(dir: &Path) -> bool {
+    use std::os::unix::fs::PermissionsExt;
+    std::fs::metadata(dir).is_ok_and(|m| m.permissions().mode() & 0o002 != 0)
+}
+
+/// The `tailhook-unit-host` executable for units with `isolation =
+/// "process"`: `$TAILHOOK_UNIT_HOST`, else the first in the plugin folders
+/// (beside the tailhook binary when installed, the build's profile folder
+/// in a source tree).
+pub fn unit_host() -> Option<PathBuf> {
+    if let Some(p) = std::env::var_os("TAILHOOK_UNIT_HOST") {
+        return Some(PathBuf::from(p));
+    }
+    let name = format!("{}{}", tailhook_interfaces::import::remote::HOST_NAME, std::env::consts::EXE_SUFFIX);
+    search_path().into_iter().map(|d| d.join(&name)).find(|p| p.is_file())
 }
 
 pub fn looks_like_path(spec: &str) -> bool {

@@ -168,6 +168,48 @@ fn type_name(v: &toml::Value) -> &'static str {
     }
 }
 
+/// How unit `name` is to be started: `None` in process, else its host and watchdog.
+fn isolation(
+    file: &Path,
+    name: &str,
+    u: &crate::scenario::UnitSpec,
+) -> Result<Option<tailhook_interfaces::import::remote::Isolation>, ScenarioError> {
+    use crate::scenario::IsolationKind;
+    if let Some(t) = u.timeout_s {
+        if !(t.is_finite() && t > 0.0) {
+            return Err(ScenarioError::at(
+                file,
+                format!("units.{name}.timeout_s"),
+                format!("{t}: expected a time > 0 s"),
+            ));
+        }
+        if u.isolation != IsolationKind::Process {
+            return Err(ScenarioError::at(
+                file,
+                format!("units.{name}.timeout_s"),
+                "a per-call timeout needs the unit in its own process: add isolation = \"process\"",
+            ));
+        }
+    }
+    if u.isolation == IsolationKind::InProcess {
+        return Ok(None);
+    }
+    let host = crate::plugins::unit_host().ok_or_else(|| {
+        ScenarioError::at(
+            file,
+            format!("units.{name}.isolation"),
+            format!(
+                "the unit host {} was not found beside the tailhook binary (or set TAILHOOK_UNIT_HOST)",
+                tailhook_interfaces::import::remote::HOST_NAME
+            ),
+        )
+    })?;
+    Ok(Some(tailhook_interfaces::import::remote::Isolation {
+        host,
+        timeout: u.timeout_s.map(std::time::Duration::from_secs_f64),
+    }))
+}
+
 impl System {
     /// Loads every unit, checks every parameter, join, connection and input,
     /// instantiates the units and sets their parameters. Nothing is stepped.
@@ -193,9 +235,11 @@ impl System {
             let path = crate::plugins::resolve(&u.plugin, &scenario.base_dir)
                 .map_err(|e| ScenarioError::at(file, &key, e.to_string()))?;
             let fmu = Fmu::open(&path).map_err(|e| ScenarioError::at(file, &key, e.to_string()))?;
-            let instance = fmu
-                .instantiate(name, verbosity)
-                .map_err(|e| ScenarioError::at(file, &key, format!("cannot instantiate: {e}")))?;
+            let instance = match isolation(file, name, u)? {
+                None => fmu.instantiate(name, verbosity),
+                Some(isolation) => fmu.instantiate_isolated(name, verbosity, &isolation),
+            }
+            .map_err(|e| ScenarioError::at(file, &key, format!("cannot instantiate: {e}")))?;
             let model = &fmu.model;
             let outputs: Vec<Signal> = model
                 .variables

@@ -10,8 +10,7 @@ use tailhook_tests::{build_c_fixture, run_text};
 /// 0.5 s and runs it for 1 s; the calls it received, in order.
 fn calls_around_failure(dir: &Path, mode: u8) -> (tailhook_master::RunOutcome, Vec<String>) {
     let log = dir.join("calls.log");
-    let flags =
-        [format!("-DCALL_LOG=\"{}\"", log.display()), "-DFAIL_AT=0.5".into(), format!("-DFAIL_MODE={mode}")];
+    let flags = [format!("-DCALL_LOG=\"{}\"", log.display()), "-DFAIL_AT=0.5".into(), format!("-DFAIL_MODE={mode}")];
     let flags: Vec<&str> = flags.iter().map(String::as_str).collect();
     build_c_fixture(&dir.join("osc"), &flags);
     let text = r#"

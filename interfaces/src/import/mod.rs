@@ -9,9 +9,11 @@ mod api;
 pub mod archive;
 mod discipline;
 mod instance;
+mod local;
 mod logger;
+pub mod remote;
 
-pub use instance::{FmiError, FmuState, Instance};
+pub use instance::{FmiError, FmuState, HOST_CATEGORY, Instance};
 pub use logger::{LogRecord, Verbosity};
 
 use crate::model_description::{self, ModelDescription};
@@ -193,6 +195,34 @@ impl Fmu {
         verbosity: Verbosity,
         guid: &str,
     ) -> Result<Instance, FmiError> {
-        Instance::new(self.api.clone(), instance_name, guid, &self.resource_location, verbosity, self._unpacked.clone())
+        let local = local::LocalInstance::new(
+            self.api.clone(),
+            instance_name,
+            guid,
+            &self.resource_location,
+            verbosity,
+            self._unpacked.clone(),
+        )?;
+        Ok(Instance::local(local, instance_name))
+    }
+
+    /// As [`Fmu::instantiate`], the unit in a host process of its own
+    /// ([`remote`]): a crash or hang in it fails the call, not the master.
+    pub fn instantiate_isolated(
+        &self,
+        instance_name: &str,
+        verbosity: Verbosity,
+        isolation: &remote::Isolation,
+    ) -> Result<Instance, FmiError> {
+        let remote = remote::RemoteInstance::start(
+            isolation,
+            &self.library_path,
+            &self.resource_location,
+            instance_name,
+            &self.model.guid,
+            verbosity,
+            self._unpacked.clone(),
+        )?;
+        Ok(Instance::remote(remote, instance_name))
     }
 }

@@ -9,11 +9,12 @@ use std::path::Path;
 
 pub struct CsvRecorder {
     out: Option<BufWriter<File>>,
+    cadence: super::FlushCadence,
 }
 
 impl CsvRecorder {
     pub fn create(path: &Path) -> std::io::Result<Self> {
-        Ok(Self { out: Some(BufWriter::new(File::create(path)?)) })
+        Ok(Self { out: Some(BufWriter::new(File::create(path)?)), cadence: Default::default() })
     }
 }
 
@@ -43,7 +44,11 @@ impl Observer for CsvRecorder {
                 write!(out, ",{x:?}")?;
             }
         }
-        writeln!(out)
+        writeln!(out)?;
+        if self.cadence.due() {
+            out.flush()?;
+        }
+        Ok(())
     }
 
     fn end(&mut self) -> std::io::Result<()> {

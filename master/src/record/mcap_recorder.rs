@@ -4,6 +4,9 @@
 //!
 //! The MCAP writer finishes the file (summary, footer) in [`Observer::end`]
 //! and again on drop, so a run that fails or panics still leaves a valid file.
+//! A run killed outright leaves the chunks closed so far: the first holds the
+//! schemas and channels, and one closes every [`super::FLUSH_EVERY_S`] of
+//! wall time, so a reader recovers all but the last second.
 
 use super::scene::{FRAME_TRANSFORMS_SCHEMA, SCENE_UPDATE_SCHEMA, Scene};
 use super::{JsonLayout, Observer};
@@ -25,6 +28,7 @@ pub struct McapRecorder {
     scene: Scene,
     /// Channels of the scene update and the frame transforms.
     scene_channels: Option<(u16, u16)>,
+    cadence: super::FlushCadence,
 }
 
 fn io_err(e: mcap::McapError) -> std::io::Error {
@@ -59,6 +63,7 @@ impl McapRecorder {
             text: String::new(),
             scene,
             scene_channels: None,
+            cadence: Default::default(),
         })
     }
 
@@ -116,7 +121,9 @@ impl Observer for McapRecorder {
             let tf = w.add_channel(f, "/tf", "json", &none).map_err(io_err)?;
             self.scene_channels = Some((scene, tf));
         }
-        Ok(())
+        // Schemas and channels in a chunk of their own, on disk before the
+        // first step: a recording cut short anywhere stays decodable.
+        w.flush().map_err(io_err)
     }
 
     fn record(&mut self, ticks: i64, sys: &System, master_values: &[f64]) -> std::io::Result<()> {
@@ -153,6 +160,9 @@ impl Observer for McapRecorder {
             }
         }
         self.sequence = self.sequence.wrapping_add(1);
+        if self.cadence.due() {
+            w.flush().map_err(io_err)?;
+        }
         Ok(())
     }
 

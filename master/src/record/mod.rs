@@ -1,11 +1,13 @@
 //! Observers of a run, kept apart from the algorithms: recorders write what
 //! the units output at recording instants; they never change the simulation.
 
+mod cadence;
 mod csv;
 pub(crate) mod json_layout;
 mod mcap_recorder;
 pub mod scene;
 
+pub use cadence::{FLUSH_EVERY_S, FlushCadence};
 pub use csv::CsvRecorder;
 pub use json_layout::JsonLayout;
 pub use mcap_recorder::McapRecorder;

@@ -330,6 +330,25 @@ pub struct UnitSpec {
     /// in `*` fixes every otherwise unconnected input with that prefix.
     #[serde(default)]
     pub inputs: IndexMap<String, f64>,
+    /// Where the unit runs: `"in-process"` (default: loaded into the master,
+    /// the fastest) or `"process"` (a `tailhook-unit-host` of its own, so a
+    /// segfault, abort, exit() or hang in the unit fails the run cleanly,
+    /// with its recording, instead of taking the master down).
+    #[serde(default)]
+    pub isolation: IsolationKind,
+    /// With `isolation = "process"`: the longest one FMI call may take [s]
+    /// before the unit counts as hung and its process is killed. Default:
+    /// no limit.
+    pub timeout_s: Option<f64>,
+}
+
+/// Where a unit runs (`[units.X] isolation`).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum IsolationKind {
+    #[default]
+    InProcess,
+    Process,
 }
 
 /// One `[[joins]]` entry: `a` and `b` are `unit.node`.

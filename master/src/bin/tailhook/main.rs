@@ -44,6 +44,11 @@ enum Command {
         /// Also write recording.csv.
         #[arg(long)]
         csv: bool,
+        /// Run every unit in a process of its own (as `isolation = "process"`
+        /// in each [units.X]): a unit that crashes or hangs fails the run
+        /// cleanly instead of ending tailhook.
+        #[arg(long)]
+        isolate: bool,
     },
     /// Check a scenario (units load, ports join, parameters are accepted,
     /// units initialize) without stepping it.
@@ -138,7 +143,9 @@ fn main() -> ExitCode {
         }
     }
     let result = match cli.command {
-        Command::Run { scenario, out, set, csv } => run::main(scenario, out, &set, csv, cli.quiet, verbosity),
+        Command::Run { scenario, out, set, csv, isolate } => {
+            run::main(scenario, out, &set, csv, isolate, cli.quiet, verbosity)
+        }
         Command::Check { scenario, set } => check::main(&scenario, &set, cli.quiet),
         Command::Export { unit, output } => export::main(&unit, &output, cli.quiet),
         Command::Converge { scenario, steps, algorithms, reference, metric, signal, out } => {

@@ -13,10 +13,11 @@ pub fn main(
     out: Option<PathBuf>,
     set: &[String],
     csv: bool,
+    isolate: bool,
     quiet: bool,
     verbosity: Verbosity,
 ) -> Result<Outcome, String> {
-    let scenario = match &file {
+    let mut scenario = match &file {
         Some(f) => scenario::load_with(f, &crate::scenario_edits(set)?).map_err(|e| e.to_string())?,
         None => {
             if !quiet {
@@ -28,6 +29,11 @@ pub fn main(
                 .map_err(|e| e.to_string())?
         }
     };
+    if isolate {
+        for u in scenario.spec.units.values_mut() {
+            u.isolation = scenario::IsolationKind::Process;
+        }
+    }
     let stem = file
         .as_ref()
         .and_then(|f| f.file_stem())
