@@ -16,18 +16,27 @@ pub fn library_file_name(plugin: &str) -> String {
 
 /// Folders searched for plugins by name, in order.
 pub fn search_path() -> Vec<PathBuf> {
+    let mut dirs = candidate_folders();
+    dirs.retain(|d| !world_writable(d));
+    dirs
+}
+
+/// `$TAILHOOK_PLUGIN_PATH`, then the binary's folder and the one above it.
+fn candidate_folders() -> Vec<PathBuf> {
     let mut dirs: Vec<PathBuf> = std::env::var_os("TAILHOOK_PLUGIN_PATH")
         .map(|v| std::env::split_paths(&v).filter(|p| !p.as_os_str().is_empty()).collect())
         .unwrap_or_default();
-    if let Ok(exe) = std::env::current_exe() {
-        if let Some(dir) = exe.parent() {
-            dirs.push(dir.to_path_buf());
-            if let Some(parent) = dir.parent() {
-                dirs.push(parent.to_path_buf());
-            }
-        }
+    if let Some(dir) = std::env::current_exe().ok().as_deref().and_then(Path::parent) {
+        dirs.push(dir.to_path_buf());
+        dirs.extend(dir.parent().map(Path::to_path_buf));
     }
-    dirs.retain(|d| !world_writable(d));
+    dirs
+}
+
+/// The folders [`search_path`] would have searched but skipped as world-writable.
+pub fn skipped_folders() -> Vec<PathBuf> {
+    let mut dirs = candidate_folders();
+    dirs.retain(|d| world_writable(d));
     dirs
 }
 
@@ -80,10 +89,16 @@ impl std::fmt::Display for ResolveError {
                     searched.iter().map(|p| p.display().to_string()).collect::<Vec<_>>().join(", ")
                 )?;
                 if known.is_empty() {
-                    write!(f, " (no plugins there at all: build them with `cargo build --release`)")
+                    write!(f, " (no plugins there at all: build them with `cargo build --release`)")?;
                 } else {
-                    write!(f, "; known plugins: {}", known.join(", "))
+                    write!(f, "; known plugins: {}", known.join(", "))?;
                 }
+                let skipped = skipped_folders();
+                if !skipped.is_empty() {
+                    let shown: Vec<String> = skipped.iter().map(|p| p.display().to_string()).collect();
+                    write!(f, "; not searched, being world-writable: {}", shown.join(", "))?;
+                }
+                Ok(())
             }
         }
     }

@@ -160,7 +160,7 @@ fn an_isolated_unit_gives_the_in_process_numbers_to_the_bit() {
     let scenario = setup(d.path(), &[], "");
     let a = d.path().join("a");
     let b = d.path().join("b");
-    let mut short = |out: &Path, isolate: bool| {
+    let short = |out: &Path, isolate: bool| {
         let mut c = tailhook(&scenario, out);
         c.args(["--set", "master.stop_time=0.2"]);
         if isolate {
