@@ -5,10 +5,12 @@
 //! table ([`table`]) and a manifest. Shards are for a batch scheduler's job
 //! array: `--shard K/N` in job K, then [`table::merge`] joins them.
 
+mod child;
 pub mod plots;
 pub mod spec;
 pub mod table;
 
+pub use child::{Runner, TERM_GRACE_S};
 pub use spec::{Expand, RunSpec, Shard, Sweep, SweepPlot};
 
 use crate::run::{RunOptions, run};
@@ -29,6 +31,9 @@ pub struct SweepOptions {
     pub shard: Option<Shard>,
     pub progress: bool,
     pub verbosity: Verbosity,
+    /// Where each run runs: a worker thread, or (the CLI) a child process
+    /// of its own, which a crash or the sweep's `timeout_s` ends alone.
+    pub runner: Runner,
 }
 
 /// What a sweep produced.
@@ -56,6 +61,12 @@ pub fn run_sweep(sweep: &Sweep, opts: &SweepOptions) -> Result<SweepReport, Stri
     if !probe.spec.limits.is_empty() {
         metrics.extend(["safe".into(), "violated".into()]);
     }
+    if sweep.timeout_s.is_some() && matches!(opts.runner, Runner::InThread) {
+        return Err(format!(
+            "{}: timeout_s needs each run in a process of its own (as `tailhook sweep` runs them)",
+            sweep.file.display()
+        ));
+    }
     let selected: Vec<&RunSpec> =
         sweep.runs.iter().filter(|r| opts.shard.is_none_or(|s| s.contains(r.index))).collect();
     std::fs::create_dir_all(&opts.out_dir).map_err(|e| format!("{}: {e}", opts.out_dir.display()))?;
@@ -71,7 +82,7 @@ pub fn run_sweep(sweep: &Sweep, opts: &SweepOptions) -> Result<SweepReport, Stri
             .par_iter()
             .map(|r| {
                 let t = Instant::now();
-                let row = one_run(sweep, r, &metrics, &opts.out_dir, opts.verbosity);
+                let row = one_run(sweep, r, &metrics, opts);
                 let n = done.fetch_add(1, Ordering::Relaxed) + 1;
                 bar.set_position(n as u64);
                 (row, t.elapsed().as_secs_f64())
@@ -101,13 +112,22 @@ pub fn run_sweep(sweep: &Sweep, opts: &SweepOptions) -> Result<SweepReport, Stri
 }
 
 /// One run into `out/runs/run-NNNN`, as a row.
-fn one_run(sweep: &Sweep, r: &RunSpec, metrics: &[String], out: &Path, verbosity: Verbosity) -> Row {
+fn one_run(sweep: &Sweep, r: &RunSpec, metrics: &[String], opts: &SweepOptions) -> Row {
     let values = r.values.iter().map(value_cell).collect();
     let mut row =
         Row { index: r.index, values, status: "ok", message: String::new(), cells: vec![String::new(); metrics.len()] };
     if let Some(signal) = crate::interrupt::pending() {
         row.status = "interrupted";
         row.message = format!("not started: the sweep was interrupted by {}", crate::interrupt::name(signal));
+        return row;
+    }
+    let dir = opts.out_dir.join("runs").join(format!("run-{:04}", r.index));
+    if let Runner::Process { exe, isolate_units } = &opts.runner {
+        let timeout = sweep.timeout_s.map(std::time::Duration::from_secs_f64);
+        let verbose = opts.verbosity == Verbosity::Debug;
+        child::run_in_child(exe, *isolate_units, &sweep.file, &dir, timeout, verbose, &mut row, |row, s| {
+            fill_cells(row, metrics, s)
+        });
         return row;
     }
     let scenario = match load_with(&sweep.scenario, &sweep.edits(r)) {
@@ -118,9 +138,8 @@ fn one_run(sweep: &Sweep, r: &RunSpec, metrics: &[String], out: &Path, verbosity
             return row;
         }
     };
-    let opts =
-        RunOptions { out_dir: out.join("runs").join(format!("run-{:04}", r.index)), verbosity, ..Default::default() };
-    match run(&scenario, &opts) {
+    let run_opts = RunOptions { out_dir: dir, verbosity: opts.verbosity, ..Default::default() };
+    match run(&scenario, &run_opts) {
         Ok(outcome) => {
             if let Some(f) = &outcome.failure {
                 row.status = "failed";
@@ -136,18 +155,7 @@ fn one_run(sweep: &Sweep, r: &RunSpec, metrics: &[String], out: &Path, verbosity
                     outcome.summary["simulated_time_s"]
                 );
             }
-            let s = &outcome.summary;
-            for (cell, name) in row.cells.iter_mut().zip(metrics) {
-                let v = s["metrics"]
-                    .get(name)
-                    .or_else(|| s.get(name))
-                    .or_else(|| name.strip_prefix("energy_ledger_").and_then(|k| s["energy_ledger"].get(k)))
-                    .or_else(|| s["verdict"].get(name))
-                    .filter(|v| !v.is_null());
-                if let Some(v) = v {
-                    *cell = json_cell(v);
-                }
-            }
+            fill_cells(&mut row, metrics, &outcome.summary);
         }
         Err(e) => {
             row.status = "error";
@@ -155,6 +163,39 @@ fn one_run(sweep: &Sweep, r: &RunSpec, metrics: &[String], out: &Path, verbosity
         }
     }
     row
+}
+
+/// Copies a run summary's values of the table's metric columns into `row`.
+fn fill_cells(row: &mut Row, metrics: &[String], s: &serde_json::Value) {
+    for (cell, name) in row.cells.iter_mut().zip(metrics) {
+        let v = s["metrics"]
+            .get(name)
+            .or_else(|| s.get(name))
+            .or_else(|| name.strip_prefix("energy_ledger_").and_then(|k| s["energy_ledger"].get(k)))
+            .or_else(|| s["verdict"].get(name))
+            .filter(|v| !v.is_null());
+        if let Some(v) = v {
+            *cell = json_cell(v);
+        }
+    }
+}
+
+/// Run `index` of the sweep in `file` into `out_dir`, as the child process
+/// of a sweep runs it (`tailhook sweep-run`).
+pub fn run_one(file: &Path, index: usize, run_opts: &RunOptions, isolate: bool) -> Result<crate::RunOutcome, String> {
+    let sweep = Sweep::load(file).map_err(|e| e.to_string())?;
+    let r = sweep
+        .runs
+        .iter()
+        .find(|r| r.index == index)
+        .ok_or_else(|| format!("{}: the sweep has no run {index} (it has {})", file.display(), sweep.runs.len()))?;
+    let mut scenario = load_with(&sweep.scenario, &sweep.edits(r)).map_err(|e| e.to_string())?;
+    if isolate {
+        for u in scenario.spec.units.values_mut() {
+            u.isolation = crate::scenario::IsolationKind::Process;
+        }
+    }
+    run(&scenario, run_opts).map_err(|e| e.to_string())
 }
 
 fn progress_bar(wanted: bool, runs: u64) -> indicatif::ProgressBar {

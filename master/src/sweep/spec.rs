@@ -5,6 +5,7 @@
 //! scenario = "engagement.toml"         # relative to this file
 //! description = "touchdown distance d"
 //! expand = "grid"                      # grid (every combination) | zip (k-th of each)
+//! timeout_s = 600                      # optional: wall time per run before it is stopped
 //!
 //! [parameters]                         # scenario keys (TOML dotted keys) -> values
 //! "units.uav.parameters.touchdown_distance" = [0.0, 1.0, 2.0]
@@ -43,6 +44,8 @@ struct SweepFile {
     parameters: IndexMap<String, Vec<toml::Value>>,
     #[serde(default)]
     plots: Vec<SweepPlot>,
+    #[serde(default)]
+    timeout_s: Option<f64>,
 }
 
 /// One `[[plots]]` entry of a sweep: metrics (results-table columns)
@@ -81,6 +84,9 @@ pub struct Sweep {
     pub paths: Vec<Vec<String>>,
     pub runs: Vec<RunSpec>,
     pub plots: Vec<SweepPlot>,
+    /// Wall time one run may take [s] before it is stopped and marked
+    /// `timeout` (runs in processes of their own only). Default: no limit.
+    pub timeout_s: Option<f64>,
 }
 
 impl Sweep {
@@ -135,6 +141,11 @@ impl Sweep {
                 ));
             }
         }
+        if let Some(t) = spec.timeout_s {
+            if !(t.is_finite() && t > 0.0) {
+                return Err(ScenarioError::at(file, "timeout_s", format!("{t}: expected a wall time > 0 s")));
+            }
+        }
         let dir = file.parent().unwrap_or(Path::new("."));
         Ok(Self {
             file: file.into(),
@@ -144,6 +155,7 @@ impl Sweep {
             paths,
             runs: runs.into_iter().enumerate().map(|(index, values)| RunSpec { index, values }).collect(),
             plots: spec.plots,
+            timeout_s: spec.timeout_s,
         })
     }
 

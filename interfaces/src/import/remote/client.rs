@@ -50,8 +50,8 @@ fn host_failure(function: &'static str, message: String) -> FmiError {
     FmiError::ours(function, fmi2Status::fmi2Fatal, HOST_CATEGORY, message)
 }
 
-/// The name of a signal a process died of.
-fn signal_name(signal: i32) -> String {
+/// The name of a signal a process died of, with what it usually means.
+pub fn signal_name(signal: i32) -> String {
     let name = match signal {
         libc::SIGSEGV => "SIGSEGV (segmentation fault)",
         libc::SIGABRT => "SIGABRT (abort)",

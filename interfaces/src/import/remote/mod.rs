@@ -19,6 +19,7 @@ mod client;
 mod host;
 pub mod protocol;
 
+pub use client::signal_name;
 pub(crate) use client::{RemoteInstance, RemoteState};
 pub use host::serve;
 

@@ -97,6 +97,20 @@ enum Command {
         /// Run only shard K of N (runs whose number is K-1 modulo N).
         #[arg(long, value_name = "K/N")]
         shard: Option<String>,
+        /// Every unit of every run in a process of its own (see `run --isolate`).
+        #[arg(long)]
+        isolate: bool,
+    },
+    /// One run of a sweep, as `tailhook sweep` starts each in a process of
+    /// its own (not meant to be typed).
+    #[command(hide = true)]
+    SweepRun {
+        file: PathBuf,
+        index: usize,
+        #[arg(long)]
+        out: PathBuf,
+        #[arg(long)]
+        isolate: bool,
     },
     /// Draw the PNG figures of a run folder or a sweep folder into DIR/plots/.
     Plot { dir: PathBuf },
@@ -137,7 +151,7 @@ fn main() -> ExitCode {
     } else {
         tailhook_interfaces::import::Verbosity::Warnings
     };
-    if matches!(cli.command, Command::Run { .. } | Command::Sweep { .. }) {
+    if matches!(cli.command, Command::Run { .. } | Command::Sweep { .. } | Command::SweepRun { .. }) {
         if let Err(e) = tailhook_master::interrupt::install() {
             eprintln!("warning: {e}; Ctrl-C will end the run without its summary");
         }
@@ -154,9 +168,10 @@ fn main() -> ExitCode {
         Command::Describe { unit } => describe::main(&unit),
         Command::Plot { dir } => plot::main(&dir, cli.quiet),
         Command::Sweep { action: Some(SweepAction::Merge { dir }), .. } => sweep::merge(&dir, cli.quiet),
-        Command::Sweep { action: None, file: Some(file), out, jobs, shard } => {
-            sweep::main(&file, out, jobs, shard.as_deref(), cli.quiet, verbosity)
+        Command::Sweep { action: None, file: Some(file), out, jobs, shard, isolate } => {
+            sweep::main(&file, out, jobs, shard.as_deref(), isolate, cli.quiet, verbosity)
         }
+        Command::SweepRun { file, index, out, isolate } => sweep::run_one(&file, index, out, isolate, verbosity),
         Command::Sweep { action: None, file: None, .. } => {
             Err("tailhook sweep: give a sweep file, or `tailhook sweep merge DIR`".into())
         }

@@ -3,13 +3,15 @@
 use crate::Outcome;
 use std::path::{Path, PathBuf};
 use tailhook_interfaces::import::Verbosity;
-use tailhook_master::sweep::{Shard, Sweep, SweepOptions, run_sweep, table};
+use tailhook_master::RunOptions;
+use tailhook_master::sweep::{Runner, Shard, Sweep, SweepOptions, run_sweep, table};
 
 pub fn main(
     file: &Path,
     out: Option<PathBuf>,
     jobs: usize,
     shard: Option<&str>,
+    isolate: bool,
     quiet: bool,
     verbosity: Verbosity,
 ) -> Result<Outcome, String> {
@@ -22,6 +24,11 @@ pub fn main(
         shard,
         progress: !quiet,
         verbosity,
+        runner: Runner::Process {
+            exe: std::env::current_exe()
+                .map_err(|e| format!("cannot find the tailhook binary to run each run: {e}"))?,
+            isolate_units: isolate,
+        },
     };
     let report = run_sweep(&sweep, &opts)?;
     let m = &report.manifest;
@@ -63,6 +70,26 @@ pub fn merge(dir: &Path, quiet: bool) -> Result<Outcome, String> {
     let n = table::merge(dir)?;
     if !quiet {
         eprintln!("merged {n} runs into {}", dir.join(table::table_name(None)).display());
+    }
+    Ok(Outcome::Done)
+}
+
+/// `tailhook sweep-run`: one run of a sweep in this process, its exit
+/// status that of `tailhook run`.
+pub fn run_one(
+    file: &Path,
+    index: usize,
+    out: PathBuf,
+    isolate: bool,
+    verbosity: Verbosity,
+) -> Result<Outcome, String> {
+    let opts = RunOptions { out_dir: out, verbosity, ..Default::default() };
+    let outcome = tailhook_master::sweep::run_one(file, index, &opts, isolate)?;
+    if let Some(signal) = outcome.interrupted {
+        return Ok(Outcome::Interrupted(signal));
+    }
+    if outcome.failure.is_some() || outcome.recording_failure.is_some() {
+        return Ok(Outcome::RunFailed);
     }
     Ok(Outcome::Done)
 }
