@@ -14,10 +14,17 @@ fn workspace() -> &'static Path {
     Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap()
 }
 
-fn open(plugin: &str) -> (Fmu, Instance) {
+/// The unit loaded in process, or (`isolated`) in a `tailhook-unit-host`.
+fn open(plugin: &str, isolated: bool) -> (Fmu, Instance) {
     let path = plugins::resolve(plugin, workspace()).expect("plugin built");
     let fmu = Fmu::open(&path).unwrap();
-    let mut inst = fmu.instantiate("bench", Verbosity::Quiet).unwrap();
+    let mut inst = if isolated {
+        let host = plugins::unit_host().expect("tailhook-unit-host built");
+        let isolation = tailhook_interfaces::import::remote::Isolation { host, timeout: Some(Duration::from_secs(10)) };
+        fmu.instantiate_isolated("bench", Verbosity::Quiet, &isolation).unwrap()
+    } else {
+        fmu.instantiate("bench", Verbosity::Quiet).unwrap()
+    };
     inst.setup_experiment(None, 0.0, None).unwrap();
     inst.enter_initialization_mode().unwrap();
     inst.exit_initialization_mode().unwrap();
@@ -28,15 +35,18 @@ fn vr(fmu: &Fmu, name: &str) -> u32 {
     fmu.model.variable(name).unwrap().value_reference
 }
 
-/// set 1 input + fmi2DoStep + get outputs, per call.
-fn abi_step(c: &mut Criterion, plugin: &str, input: &str, outputs: &[&str]) {
-    let (fmu, mut inst) = open(plugin);
+/// set 1 input + fmi2DoStep + get outputs, per call; `isolated`: the unit
+/// in a process of its own (each call a round trip through two pipes, with
+/// the 10 s watchdog armed).
+fn abi_step(c: &mut Criterion, plugin: &str, input: &str, outputs: &[&str], isolated: bool) {
+    let (fmu, mut inst) = open(plugin, isolated);
     let u = [vr(&fmu, input)];
     let ys: Vec<u32> = outputs.iter().map(|n| vr(&fmu, n)).collect();
     let mut out = vec![0.0; ys.len()];
     let h = 1e-4;
     let mut t = 0.0;
-    c.bench_function(&format!("abi/{plugin}: set 1 + doStep + get {}", ys.len()), |b| {
+    let place = if isolated { " (isolated)" } else { "" };
+    c.bench_function(&format!("abi/{plugin}{place}: set 1 + doStep + get {}", ys.len()), |b| {
         b.iter(|| {
             inst.set_real(&u, &[black_box(0.5)]).unwrap();
             inst.do_step(t, h, false).unwrap();
@@ -128,8 +138,9 @@ fn algorithm_step(c: &mut Criterion) {
 
 fn benches(c: &mut Criterion) {
     plugins::build_plugins_from_source(workspace()).expect("building plugins");
-    abi_step(c, "fault-unit", "u", &["y"]);
-    abi_step(c, "twomass-left", "F", &["x1", "v1"]);
+    abi_step(c, "fault-unit", "u", &["y"], false);
+    abi_step(c, "fault-unit", "u", &["y"], true);
+    abi_step(c, "twomass-left", "F", &["x1", "v1"], false);
     algorithm_step(c);
     master_loop(c);
 }

@@ -174,3 +174,22 @@ fn an_isolated_unit_gives_the_in_process_numbers_to_the_bit() {
     assert_eq!(ra.iter().filter(|(topic, _, _)| topic == "/units/osc").count(), 201);
     assert_eq!(ra, rb);
 }
+
+/// Rollback through the host: the iterative algorithm saves, restores and
+/// re-steps both units' FMU states every macro step; isolated, it gives the
+/// in-process numbers to the bit.
+#[test]
+fn rollback_through_isolated_units_gives_the_in_process_numbers() {
+    let base = tailhook_tests::two_mass_scenario("iterative", 1, 1e-2, 1.0);
+    let mut doc: toml::Table = toml::from_str(&base).unwrap();
+    let d = tempfile::tempdir().unwrap();
+    let plain = tailhook_tests::run_text(d.path(), &base).unwrap();
+    for (_, u) in doc["units"].as_table_mut().unwrap().iter_mut() {
+        u.as_table_mut().unwrap().insert("isolation".into(), "process".into());
+    }
+    let e = tempfile::tempdir().unwrap();
+    let isolated = tailhook_tests::run_text(e.path(), &toml::to_string(&doc).unwrap()).unwrap();
+    assert!(plain.failure.is_none() && isolated.failure.is_none(), "{:?}", isolated.failure);
+    assert_eq!(plain.summary["metrics"], isolated.summary["metrics"]);
+    assert!(plain.summary["macro_steps"].as_u64().unwrap() >= 100);
+}

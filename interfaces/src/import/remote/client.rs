@@ -7,10 +7,9 @@ use super::protocol::{self, Reply, Request, WireLog};
 use crate::fmi2::{CO_SIMULATION_FUNCTIONS, fmi2Status};
 use crate::import::instance::HOST_CATEGORY;
 use crate::import::{FmiError, LogRecord, Verbosity};
-use std::io::BufWriter;
+use std::io::{BufReader, BufWriter};
 use std::path::Path;
-use std::process::{Child, ChildStdin, Command, ExitStatus, Stdio};
-use std::sync::mpsc::{Receiver, RecvTimeoutError};
+use std::process::{Child, ChildStdin, ChildStdout, Command, ExitStatus, Stdio};
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
@@ -21,10 +20,14 @@ const EXIT_GRACE_S: f64 = 5.0;
 struct Link {
     child: Child,
     to_host: BufWriter<ChildStdin>,
-    replies: Receiver<std::io::Result<Option<Reply>>>,
+    from_host: BufReader<ChildStdout>,
     timeout: Option<Duration>,
     /// Why the host can no longer answer, once it cannot.
     gone: Option<String>,
+    /// Setters sent without waiting for their replies (in order): a round
+    /// trip saved per input; a failure among them is reported by the next
+    /// call that waits, and the host, in its error state, refuses what follows.
+    unanswered: Vec<&'static str>,
     /// The unpacked .fmu the host loads from, kept until the host has exited.
     _unpacked: Option<Arc<tempfile::TempDir>>,
 }
@@ -76,20 +79,39 @@ fn describe_exit(status: ExitStatus) -> String {
 }
 
 impl Link {
+    /// Whether the host's answer starts arriving within the timeout (at
+    /// once if part of it is already buffered).
+    fn answer_arrives(&mut self) -> std::io::Result<bool> {
+        use std::os::fd::AsRawFd;
+        let Some(timeout) = self.timeout else { return Ok(true) };
+        if !self.from_host.buffer().is_empty() {
+            return Ok(true);
+        }
+        let deadline = Instant::now() + timeout;
+        loop {
+            let left = deadline.saturating_duration_since(Instant::now());
+            let ms = i32::try_from(left.as_millis()).unwrap_or(i32::MAX);
+            let mut fd = libc::pollfd { fd: self.from_host.get_ref().as_raw_fd(), events: libc::POLLIN, revents: 0 };
+            // SAFETY: poll(2) on one descriptor we own, for at most `ms`.
+            let ready = unsafe { libc::poll(&mut fd, 1, ms) };
+            if ready > 0 {
+                return Ok(true);
+            }
+            if ready == 0 {
+                return Ok(false);
+            }
+            let e = std::io::Error::last_os_error();
+            if e.kind() != std::io::ErrorKind::Interrupted {
+                return Err(e);
+            }
+        }
+    }
+
     /// Waits for the reply to the request just sent.
     fn reply(&mut self, function: &'static str) -> Result<Reply, FmiError> {
-        let answer = match self.timeout {
-            Some(t) => self.replies.recv_timeout(t),
-            None => self.replies.recv().map_err(|_| RecvTimeoutError::Disconnected),
-        };
-        match answer {
-            Ok(Ok(Some(Reply::Failed { function: f, status, log }))) => Err(FmiError {
-                function: CO_SIMULATION_FUNCTIONS.iter().find(|n| **n == f).copied().unwrap_or(function),
-                status: fmi2Status::from_raw(status),
-                log: records(log),
-            }),
-            Ok(Ok(Some(reply))) => Ok(reply),
-            Err(RecvTimeoutError::Timeout) => {
+        match self.answer_arrives() {
+            Ok(true) => {}
+            Ok(false) => {
                 let _ = self.child.kill();
                 let _ = self.child.wait();
                 let t = self.timeout.map_or(0.0, |t| t.as_secs_f64());
@@ -98,9 +120,18 @@ impl Link {
                     self.child.id()
                 );
                 self.gone = Some(why.clone());
-                Err(host_failure(function, why))
+                return Err(host_failure(function, why));
             }
-            Ok(Err(_)) | Ok(Ok(None)) | Err(RecvTimeoutError::Disconnected) => Err(self.died(function)),
+            Err(_) => return Err(self.died(function)),
+        }
+        match protocol::receive::<Reply>(&mut self.from_host) {
+            Ok(Some(Reply::Failed { function: f, status, log })) => Err(FmiError {
+                function: CO_SIMULATION_FUNCTIONS.iter().find(|n| **n == f).copied().unwrap_or(function),
+                status: fmi2Status::from_raw(status),
+                log: records(log),
+            }),
+            Ok(Some(reply)) => Ok(reply),
+            Ok(None) | Err(_) => Err(self.died(function)),
         }
     }
 
@@ -132,7 +163,32 @@ impl Link {
         if protocol::send(&mut self.to_host, request).is_err() {
             return Err(self.died(function));
         }
-        self.reply(function)
+        let mut first_failure = None;
+        for earlier in std::mem::take(&mut self.unanswered) {
+            match self.reply(earlier) {
+                Ok(Reply::Done) => {}
+                Ok(other) => return Err(unexpected(earlier, other)),
+                Err(e) if self.gone.is_some() => return Err(e),
+                Err(e) => first_failure = first_failure.or(Some(e)),
+            }
+        }
+        let reply = self.reply(function);
+        match first_failure {
+            Some(e) => Err(e),
+            None => reply,
+        }
+    }
+
+    /// Sends a setter without waiting for its reply (see `unanswered`).
+    fn post(&mut self, function: &'static str, request: &Request) -> Result<(), FmiError> {
+        if let Some(why) = &self.gone {
+            return Err(host_failure(function, why.clone()));
+        }
+        if protocol::queue(&mut self.to_host, request).is_err() {
+            return Err(self.died(function));
+        }
+        self.unanswered.push(function);
+        Ok(())
     }
 }
 
@@ -197,21 +253,16 @@ impl RemoteInstance {
                 host_failure("fmi2Instantiate", format!("cannot start the unit host {}: {e}", isolation.host.display()))
             })?;
         let to_host = BufWriter::new(child.stdin.take().expect("stdin is piped"));
-        let mut from_host = std::io::BufReader::new(child.stdout.take().expect("stdout is piped"));
-        let (tx, replies) = std::sync::mpsc::channel();
-        std::thread::Builder::new()
-            .name(format!("unit-host-{name}"))
-            .spawn(move || {
-                loop {
-                    let frame = protocol::receive::<Reply>(&mut from_host);
-                    let last = !matches!(frame, Ok(Some(_)));
-                    if tx.send(frame).is_err() || last {
-                        break;
-                    }
-                }
-            })
-            .map_err(|e| host_failure("fmi2Instantiate", format!("cannot start a reader thread: {e}")))?;
-        let mut link = Link { child, to_host, replies, timeout: isolation.timeout, gone: None, _unpacked: unpacked };
+        let from_host = BufReader::new(child.stdout.take().expect("stdout is piped"));
+        let mut link = Link {
+            child,
+            to_host,
+            from_host,
+            timeout: isolation.timeout,
+            gone: None,
+            unanswered: Vec::new(),
+            _unpacked: unpacked,
+        };
         // The host's first frame answers fmi2Instantiate.
         match link.reply("fmi2Instantiate")? {
             Reply::Done => Ok(Self { link: Arc::new(Mutex::new(link)) }),
@@ -222,6 +273,11 @@ impl RemoteInstance {
     fn call(&self, function: &'static str, request: Request) -> Result<Reply, FmiError> {
         let mut link = self.link.lock().unwrap_or_else(|p| p.into_inner());
         link.call(function, &request)
+    }
+
+    fn post(&self, function: &'static str, request: Request) -> Result<(), FmiError> {
+        let mut link = self.link.lock().unwrap_or_else(|p| p.into_inner());
+        link.post(function, &request)
     }
 
     fn done(&self, function: &'static str, request: Request) -> Result<(), FmiError> {
@@ -256,7 +312,7 @@ impl RemoteInstance {
     }
 
     pub fn set_real(&mut self, vr: &[u32], values: &[f64]) -> Result<(), FmiError> {
-        self.done("fmi2SetReal", Request::SetReal { vr: vr.to_vec(), values: values.to_vec() })
+        self.post("fmi2SetReal", Request::SetReal { vr: vr.to_vec(), values: values.to_vec() })
     }
 
     pub fn get_real(&mut self, vr: &[u32], values: &mut [f64]) -> Result<(), FmiError> {
@@ -270,7 +326,7 @@ impl RemoteInstance {
     }
 
     pub fn set_integer(&mut self, vr: &[u32], values: &[i32]) -> Result<(), FmiError> {
-        self.done("fmi2SetInteger", Request::SetInteger { vr: vr.to_vec(), values: values.to_vec() })
+        self.post("fmi2SetInteger", Request::SetInteger { vr: vr.to_vec(), values: values.to_vec() })
     }
 
     pub fn get_integer(&mut self, vr: &[u32], values: &mut [i32]) -> Result<(), FmiError> {
@@ -284,7 +340,7 @@ impl RemoteInstance {
     }
 
     pub fn set_boolean(&mut self, vr: &[u32], values: &[bool]) -> Result<(), FmiError> {
-        self.done("fmi2SetBoolean", Request::SetBoolean { vr: vr.to_vec(), values: values.to_vec() })
+        self.post("fmi2SetBoolean", Request::SetBoolean { vr: vr.to_vec(), values: values.to_vec() })
     }
 
     pub fn get_boolean(&mut self, vr: &[u32]) -> Result<Vec<bool>, FmiError> {
@@ -296,7 +352,7 @@ impl RemoteInstance {
 
     pub fn set_string(&mut self, vr: &[u32], values: &[&str]) -> Result<(), FmiError> {
         let values = values.iter().map(|s| s.to_string()).collect();
-        self.done("fmi2SetString", Request::SetString { vr: vr.to_vec(), values })
+        self.post("fmi2SetString", Request::SetString { vr: vr.to_vec(), values })
     }
 
     pub fn get_string(&mut self, vr: &[u32]) -> Result<Vec<String>, FmiError> {
@@ -309,7 +365,7 @@ impl RemoteInstance {
     pub fn set_real_input_derivatives(&mut self, vr: &[u32], order: &[i32], values: &[f64]) -> Result<(), FmiError> {
         let request =
             Request::SetRealInputDerivatives { vr: vr.to_vec(), order: order.to_vec(), values: values.to_vec() };
-        self.done("fmi2SetRealInputDerivatives", request)
+        self.post("fmi2SetRealInputDerivatives", request)
     }
 
     pub fn get_real_output_derivatives(

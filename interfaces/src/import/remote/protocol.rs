@@ -132,11 +132,16 @@ pub enum Reply {
 
 /// Writes one frame and flushes it.
 pub fn send<T: Serialize>(out: &mut impl Write, message: &T) -> io::Result<()> {
+    queue(out, message)?;
+    out.flush()
+}
+
+/// Writes one frame into `out`'s buffer, to go with the next flush.
+pub fn queue<T: Serialize>(out: &mut impl Write, message: &T) -> io::Result<()> {
     let body = postcard::to_stdvec(message).map_err(io::Error::other)?;
     let len = u32::try_from(body.len()).map_err(|_| io::Error::other("frame larger than 4 GiB"))?;
     out.write_all(&len.to_le_bytes())?;
-    out.write_all(&body)?;
-    out.flush()
+    out.write_all(&body)
 }
 
 /// Reads one frame; `Ok(None)` at a clean end of the stream.
