@@ -99,19 +99,27 @@ fn error_text(stderr: &str) -> String {
     line.unwrap_or(stderr.trim()).to_string()
 }
 
-/// Runs run `row.index` of the sweep in `file` in a child of `exe`, into
-/// `dir`; fills `row` from its summary and how it ended. `fill` copies a
-/// summary's metrics into the row.
-pub fn run_in_child(
-    exe: &Path,
-    isolate_units: bool,
-    file: &Path,
-    dir: &Path,
-    timeout: Option<Duration>,
-    verbose: bool,
-    row: &mut Row,
-    fill: impl Fn(&mut Row, &Value),
-) {
+/// One run to start in a child process.
+pub struct ChildRun<'a> {
+    /// The tailhook binary.
+    pub exe: &'a Path,
+    /// Pass `--isolate` on (every unit in its own process too).
+    pub isolate_units: bool,
+    /// The sweep file.
+    pub file: &'a Path,
+    /// The run's folder.
+    pub dir: &'a Path,
+    /// Wall time before the run is stopped.
+    pub timeout: Option<Duration>,
+    /// Echo the units' debug log.
+    pub verbose: bool,
+}
+
+/// Runs run `row.index` of the sweep as `job` says; fills `row` from the
+/// child's summary and how it ended. `fill` copies a summary's metrics into
+/// the row.
+pub fn run_in_child(job: &ChildRun, row: &mut Row, fill: impl Fn(&mut Row, &Value)) {
+    let ChildRun { exe, isolate_units, file, dir, timeout, verbose } = *job;
     let mut cmd = Command::new(exe);
     cmd.arg(if verbose { "--verbose" } else { "--quiet" })
         .arg("sweep-run")

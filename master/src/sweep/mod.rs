@@ -125,9 +125,9 @@ fn one_run(sweep: &Sweep, r: &RunSpec, metrics: &[String], opts: &SweepOptions) 
     if let Runner::Process { exe, isolate_units } = &opts.runner {
         let timeout = sweep.timeout_s.map(std::time::Duration::from_secs_f64);
         let verbose = opts.verbosity == Verbosity::Debug;
-        child::run_in_child(exe, *isolate_units, &sweep.file, &dir, timeout, verbose, &mut row, |row, s| {
-            fill_cells(row, metrics, s)
-        });
+        let job =
+            child::ChildRun { exe, isolate_units: *isolate_units, file: &sweep.file, dir: &dir, timeout, verbose };
+        child::run_in_child(&job, &mut row, |row, s| fill_cells(row, metrics, s));
         return row;
     }
     let scenario = match load_with(&sweep.scenario, &sweep.edits(r)) {
