@@ -129,6 +129,14 @@ impl Limits {
             .collect();
         json!({"safe": violated.is_empty(), "violated": violated, "limits": checks})
     }
+
+    /// The verdict of a run that stopped early for a reason that says
+    /// nothing about the arrest (an interrupt): neither safe nor unsafe.
+    /// Regression: an interrupted run was judged on its partial metrics and
+    /// called "not safe".
+    pub fn not_judged(&self, why: &str) -> Value {
+        json!({"safe": Value::Null, "judged": false, "why": why, "violated": [], "limits": []})
+    }
 }
 
 #[cfg(test)]

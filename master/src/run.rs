@@ -111,6 +111,9 @@ pub fn run(scenario: &Scenario, opts: &RunOptions) -> Result<RunOutcome, RunErro
         let path = path.to_path_buf();
         move |source| RunError::Io { path, source }
     };
+    // Everything that can refuse the scenario comes before the folder is
+    // touched (a refused scenario leaves the previous run's folder alone).
+    let scene = Scene::resolve(&scenario.spec.scene, &sys, &scenario.file)?;
     std::fs::create_dir_all(&opts.out_dir).map_err(io(&opts.out_dir))?;
     let summary_path = opts.out_dir.join("summary.json");
     let csv_wanted = opts.csv || scenario.spec.record.csv;
@@ -136,9 +139,14 @@ pub fn run(scenario: &Scenario, opts: &RunOptions) -> Result<RunOutcome, RunErro
     meta.insert("extrapolation".into(), master.extrapolation.to_string());
     meta.insert("macro_step_s".into(), format!("{:?}", master.macro_step));
     meta.insert("tailhook_version".into(), env!("CARGO_PKG_VERSION").into());
-    let scene = Scene::resolve(&scenario.spec.scene, &sys, &scenario.file)?;
-    let mut observers: Vec<Box<dyn Observer>> =
-        vec![Box::new(McapRecorder::create(&recording_path, meta, scene).map_err(io(&recording_path))?)];
+    let recorder = McapRecorder::create(&recording_path, meta, scene).map_err(|source| {
+        // Best effort: the folder should not say "running" for a run that never stepped.
+        let failed = json!({"scenario": scenario.file.display().to_string(), "status": "failed",
+            "recording_failure": format!("cannot create {}: {source}", recording_path.display())});
+        let _ = write_atomically(&summary_path, &failed);
+        RunError::Io { path: recording_path.clone(), source }
+    })?;
+    let mut observers: Vec<Box<dyn Observer>> = vec![Box::new(recorder)];
     let mut observer_paths = vec![recording_path.clone()];
     if csv_wanted {
         let p = opts.out_dir.join("recording.csv");
@@ -308,7 +316,14 @@ pub fn run(scenario: &Scenario, opts: &RunOptions) -> Result<RunOutcome, RunErro
         "real_time_factor": simulated / wall_s.max(1e-12),
         "units": units,
         "metrics": metric_values,
-        "verdict": (!limits.is_empty()).then(|| limits.verdict(&metric_values, failure.as_ref().map(|f| f.unit.as_str()))),
+        "verdict": (!limits.is_empty()).then(|| match (interrupted, &failure) {
+            (Some(signal), None) => limits.not_judged(&format!(
+                "interrupted by {} at t = {} s: the limits judge a whole run",
+                crate::interrupt::name(signal),
+                Clock::seconds(simulated_until)
+            )),
+            _ => limits.verdict(&metric_values, failure.as_ref().map(|f| f.unit.as_str())),
+        }),
         "coupling_energy_error_j": energy.as_ref().map(|e| e["coupling_energy_error_j"].clone()),
         "energy_audit": energy,
         "energy_ledger": (!ledger.is_empty()).then(|| ledger.to_json(&sys, &audit)),

@@ -69,6 +69,10 @@ fn interrupt_run(signal: &str, code: i32) {
     let t = s["interrupted"]["time"].as_f64().unwrap();
     assert!(t > 0.0 && t < 3.5, "interrupted at {t} s");
     assert_eq!(s["simulated_time_s"].as_f64(), Some(t));
+    // Regression: an interrupted run was judged on its partial metrics and
+    // called "not safe"; the limits judge whole runs only.
+    assert_eq!(s["verdict"]["judged"], false, "{}", s["verdict"]);
+    assert!(s["verdict"]["safe"].is_null(), "{}", s["verdict"]);
     mcap_summary(&out.join("recording.mcap"));
     let last = read_mcap(&out.join("recording.mcap")).iter().map(|(_, time, _)| *time).max().unwrap();
     let last = last as f64 * 1e-9;
@@ -167,4 +171,32 @@ fn a_full_disk_stops_the_run_with_the_os_error_and_the_time() {
     assert!(message.contains("os error 28") && message.contains("at t = "), "{message}");
     // It stopped at once: far short of the scenario's 1 s.
     assert!(s["simulated_time_s"].as_f64().unwrap() < 0.5, "{s}");
+}
+
+/// Regression (review of issue 16): a scenario refused after the "running"
+/// summary was written (its scene naming no output) left the folder saying
+/// "running" for a run that never stepped. Every refusal now comes before
+/// the folder is touched: the previous run's summary stays as it was.
+#[test]
+fn a_refused_scene_leaves_the_previous_run_s_folder_alone() {
+    ensure_plugins();
+    let d = tempfile::tempdir().unwrap();
+    let out = d.path().join("run");
+    let scenario = workspace_root().join("scenarios/verification/two_mass_oscillator.toml");
+    let run = |extra: &str| {
+        let text = std::fs::read_to_string(&scenario).unwrap() + extra;
+        let file = tailhook_tests::write_scenario(d.path(), "scenario.toml", &text);
+        Command::new(tailhook_binary())
+            .args(["--quiet", "run"])
+            .arg(&file)
+            .arg("--out")
+            .arg(&out)
+            .stderr(Stdio::null())
+            .status()
+            .unwrap()
+    };
+    assert!(run("").success());
+    let bad = "\n[[scene.spheres]]\nname = \"ghost\"\nsize = [0.1, 0.1, 0.1]\nposition = \"left.no_such_output\"\n";
+    assert_eq!(run(bad).code(), Some(2), "the scene is refused as bad input");
+    assert_eq!(summary(&out.join("summary.json")).unwrap()["status"], "completed");
 }
