@@ -5,7 +5,8 @@
 //! the recording finished (summary section and footer), summary.json
 //! written with `status = "interrupted"`, the signal and the time reached.
 //! A second signal ends the process at once with 128 + its number, for a
-//! run that does not come back (a unit hanging in a call). Sweeps stop
+//! run that does not come back (a unit hanging in a call), after removing
+//! the folders .fmu archives were unpacked into (no destructor runs then). Sweeps stop
 //! launching runs once the flag is set. The handlers are the command-line
 //! tool's: a library user that installs none never sees the flag set.
 
@@ -32,12 +33,26 @@ pub fn install() -> Result<(), String> {
     let f = flags();
     for sig in SIGNALS {
         let failed = |e: std::io::Error| format!("cannot install the handler for {}: {e}", name(sig));
-        // Registered first, so it sees the flag as the previous signal left it.
-        signal_hook::flag::register_conditional_shutdown(sig, 128 + sig, Arc::clone(&f.seen)).map_err(failed)?;
         signal_hook::flag::register(sig, Arc::clone(&f.seen)).map_err(failed)?;
-        // The second signal exits before it could overwrite the first's number.
         signal_hook::flag::register_usize(sig, Arc::clone(&f.signal), sig as usize).map_err(failed)?;
     }
+    // The second signal is handled on a thread of its own, outside the
+    // signal handler, where removing folders is allowed.
+    let mut signals =
+        signal_hook::iterator::Signals::new(SIGNALS).map_err(|e| format!("cannot watch for a second signal: {e}"))?;
+    std::thread::Builder::new()
+        .name("second-signal".into())
+        .spawn(move || {
+            let mut received = 0;
+            for sig in signals.forever() {
+                received += 1;
+                if received >= 2 {
+                    tailhook_interfaces::import::remove_unpacked_folders();
+                    std::process::exit(i32::from(exit_status(sig)));
+                }
+            }
+        })
+        .map_err(|e| format!("cannot start the signal thread: {e}"))?;
     Ok(())
 }
 

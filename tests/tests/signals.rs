@@ -200,3 +200,98 @@ fn a_refused_scene_leaves_the_previous_run_s_folder_alone() {
     assert_eq!(run(bad).code(), Some(2), "the scene is refused as bad input");
     assert_eq!(summary(&out.join("summary.json")).unwrap()["status"], "completed");
 }
+
+/// A scenario running the C fixture as an .fmu archive (built with
+/// `flags`), 1 ms steps of 1 ms wall time each, for 5 s; `extra` goes into
+/// [units.osc].
+fn fixture_scenario(dir: &Path, flags: &[&str], extra: &str) -> std::path::PathBuf {
+    let mut all = vec!["-DSTEP_SLEEP_US=1000"];
+    all.extend(flags);
+    let folder = tailhook_tests::build_c_fixture(&dir.join("osc"), &all);
+    tailhook_tests::zip_folder(&folder, &dir.join("osc.fmu"));
+    let text = format!(
+        "[master]\nalgorithm = \"gauss-seidel\"\nmacro_step = 1e-3\nstop_time = 5.0\n\
+         [units.osc]\nplugin = \"./osc.fmu\"\ninputs = {{ F = 0.0 }}\n{extra}\n"
+    );
+    tailhook_tests::write_scenario(dir, "scenario.toml", &text)
+}
+
+fn unpacked_folders(tmp: &Path) -> Vec<String> {
+    std::fs::read_dir(tmp)
+        .unwrap()
+        .flatten()
+        .map(|e| e.file_name().to_string_lossy().into_owned())
+        .filter(|n| n.starts_with("tailhook-fmu-"))
+        .collect()
+}
+
+/// Regression (issue 16, archives): a run ended by a second Ctrl-C (its
+/// unit hung, so the first could not stop it at a macro step) left the
+/// folder its .fmu was unpacked into. The second signal now removes it.
+#[test]
+fn a_second_sigint_removes_the_unpacked_fmu_folder() {
+    let d = tempfile::tempdir().unwrap();
+    let tmp = d.path().join("tmp");
+    std::fs::create_dir(&tmp).unwrap();
+    let scenario = fixture_scenario(d.path(), &["-DFAIL_AT=0.3", "-DFAIL_MODE=4"], "");
+    let out = d.path().join("run");
+    ensure_plugins();
+    let mut child = Command::new(tailhook_binary())
+        .args(["--quiet", "run"])
+        .arg(&scenario)
+        .arg("--out")
+        .arg(&out)
+        .env("TMPDIR", &tmp)
+        .stderr(Stdio::null())
+        .spawn()
+        .unwrap();
+    let start = Instant::now();
+    while unpacked_folders(&tmp).is_empty() || summary(&out.join("summary.json")).is_none() {
+        assert!(start.elapsed() < Duration::from_secs(60), "the run never started");
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    // Past 0.3 s of wall time the unit hangs inside fmi2DoStep.
+    std::thread::sleep(Duration::from_millis(1500));
+    send(&child, "INT");
+    std::thread::sleep(Duration::from_millis(500));
+    assert!(child.try_wait().unwrap().is_none(), "the hung run ended on the first SIGINT");
+    send(&child, "INT");
+    let status = child.wait().unwrap();
+    assert_eq!(status.code(), Some(130));
+    assert_eq!(unpacked_folders(&tmp), Vec::<String>::new(), "unpacked folders left behind");
+}
+
+/// A Ctrl-C at the terminal goes to the whole foreground process group. An
+/// isolated unit's host has a group of its own, so the master stops at its
+/// macro step as for any run ("interrupted", exit 130) instead of seeing
+/// its unit die of SIGINT ("failed"); and the .fmu's folder is removed.
+#[test]
+fn ctrl_c_at_the_terminal_interrupts_a_run_with_isolated_units() {
+    use std::os::unix::process::CommandExt;
+    let d = tempfile::tempdir().unwrap();
+    let tmp = d.path().join("tmp");
+    std::fs::create_dir(&tmp).unwrap();
+    let scenario = fixture_scenario(d.path(), &[], "isolation = \"process\"");
+    let out = d.path().join("run");
+    ensure_plugins();
+    let mut child = Command::new(tailhook_binary())
+        .args(["--quiet", "run"])
+        .arg(&scenario)
+        .arg("--out")
+        .arg(&out)
+        .env("TMPDIR", &tmp)
+        .stderr(Stdio::null())
+        .process_group(0)
+        .spawn()
+        .unwrap();
+    wait_for_progress(&out, 2_000);
+    // SAFETY: kill(2) on the process group of our own child (its pid).
+    let sent = unsafe { libc::kill(-(child.id() as libc::pid_t), libc::SIGINT) };
+    assert_eq!(sent, 0);
+    let status = child.wait().unwrap();
+    assert_eq!(status.code(), Some(130));
+    let s = summary(&out.join("summary.json")).unwrap();
+    assert_eq!(s["status"], "interrupted", "{s}");
+    mcap_summary(&out.join("recording.mcap"));
+    assert_eq!(unpacked_folders(&tmp), Vec::<String>::new(), "unpacked folders left behind");
+}

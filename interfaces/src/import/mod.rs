@@ -62,6 +62,23 @@ impl std::fmt::Debug for Fmu {
     }
 }
 
+/// Every folder an .fmu was unpacked into by this process. Each is removed
+/// when its last user is gone; this list is for exits that run no
+/// destructor (a second Ctrl-C), see [`remove_unpacked_folders`].
+fn unpacked_folders() -> &'static std::sync::Mutex<Vec<PathBuf>> {
+    static FOLDERS: std::sync::OnceLock<std::sync::Mutex<Vec<PathBuf>>> = std::sync::OnceLock::new();
+    FOLDERS.get_or_init(Default::default)
+}
+
+/// Removes the folders .fmu archives were unpacked into that still exist:
+/// for a process about to exit without running destructors.
+pub fn remove_unpacked_folders() {
+    let folders = unpacked_folders().lock().unwrap_or_else(|p| p.into_inner());
+    for dir in folders.iter().filter(|d| d.exists()) {
+        let _ = std::fs::remove_dir_all(dir);
+    }
+}
+
 /// The platform folder an .fmu keeps its binary in, for this build.
 pub const PLATFORM_FOLDER: &str = if cfg!(target_os = "macos") {
     "darwin64"
@@ -88,6 +105,7 @@ impl Fmu {
                 path: path.into(),
                 message: format!("cannot create a temporary folder: {e}"),
             })?;
+            unpacked_folders().lock().unwrap_or_else(|p| p.into_inner()).push(dir.path().to_path_buf());
             archive::unpack(path, dir.path())?;
             let folder = dir.path().to_path_buf();
             Self::from_folder(&folder, path, Some(Arc::new(dir)))

@@ -239,7 +239,12 @@ impl RemoteInstance {
             Verbosity::Warnings => "warnings",
             Verbosity::Debug => "debug",
         };
+        // A process group of its own: a Ctrl-C at the terminal reaches the
+        // master, which stops at its macro step and closes the host, and
+        // not the host, whose death would turn the interrupt into a failure.
+        use std::os::unix::process::CommandExt;
         let mut child = Command::new(&isolation.host)
+            .process_group(0)
             .arg(library)
             .arg(resource_location)
             .arg(name)
