@@ -139,7 +139,9 @@ pub fn run(scenario: &Scenario, opts: &RunOptions) -> Result<RunOutcome, RunErro
     meta.insert("extrapolation".into(), master.extrapolation.to_string());
     meta.insert("macro_step_s".into(), format!("{:?}", master.macro_step));
     meta.insert("tailhook_version".into(), env!("CARGO_PKG_VERSION").into());
-    let recorder = McapRecorder::create(&recording_path, meta, scene).map_err(|source| {
+    let recorder = McapRecorder::create(&recording_path, meta, scene)
+        .map(|r| r.forecast_size(scenario.clock.start, scenario.clock.stop));
+    let recorder = recorder.map_err(|source| {
         // Best effort: the folder should not say "running" for a run that never stepped.
         let failed = json!({"scenario": scenario.file.display().to_string(), "status": "failed",
             "recording_failure": format!("cannot create {}: {source}", recording_path.display())});

@@ -29,6 +29,8 @@ pub struct McapRecorder {
     /// Channels of the scene update and the frame transforms.
     scene_channels: Option<(u16, u16)>,
     cadence: super::FlushCadence,
+    /// Warns when the finished file is forecast over 1 GiB.
+    forecast: Option<super::size_forecast::SizeForecast>,
 }
 
 fn io_err(e: mcap::McapError) -> std::io::Error {
@@ -64,7 +66,15 @@ impl McapRecorder {
             scene,
             scene_channels: None,
             cadence: Default::default(),
+            forecast: None,
         })
+    }
+
+    /// Warn on standard error, once, if the file is forecast above 1 GiB
+    /// (`$TAILHOOK_RECORDING_WARN_BYTES`) for a run over `[start, stop]` ticks.
+    pub fn forecast_size(mut self, start: i64, stop: i64) -> Self {
+        self.forecast = Some(super::size_forecast::SizeForecast::new(start, stop));
+        self
     }
 
     pub fn path(&self) -> &Path {
@@ -162,6 +172,12 @@ impl Observer for McapRecorder {
         self.sequence = self.sequence.wrapping_add(1);
         if self.cadence.due() {
             w.flush().map_err(io_err)?;
+            if let Some(f) = &mut self.forecast {
+                let bytes = std::fs::metadata(&self.path).map_or(0, |m| m.len());
+                if let Some(warning) = f.check(ticks, bytes) {
+                    eprintln!("warning: {}: {warning}", self.path.display());
+                }
+            }
         }
         Ok(())
     }

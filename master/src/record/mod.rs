@@ -6,6 +6,7 @@ mod csv;
 pub(crate) mod json_layout;
 mod mcap_recorder;
 pub mod scene;
+pub mod size_forecast;
 
 pub use cadence::{FLUSH_EVERY_S, FlushCadence};
 pub use csv::CsvRecorder;
