@@ -40,15 +40,33 @@ fn runner() -> TestRunner {
 /// One edit of a byte string.
 #[derive(Debug, Clone)]
 enum Mutation {
-    Flip { at: usize, bits: u8 },
-    Insert { at: usize, byte: u8 },
-    Delete { at: usize, len: usize },
-    Truncate { at: usize },
+    Flip {
+        at: usize,
+        bits: u8,
+    },
+    Insert {
+        at: usize,
+        byte: u8,
+    },
+    Delete {
+        at: usize,
+        len: usize,
+    },
+    Truncate {
+        at: usize,
+    },
     /// Copy `len` bytes from `from` over `at` (repeats structure: a second
     /// header, a duplicated key).
-    Splice { from: usize, at: usize, len: usize },
+    Splice {
+        from: usize,
+        at: usize,
+        len: usize,
+    },
     /// A "magic" value at `at`: 0, 0xff.., a huge length.
-    Magic { at: usize, which: u8 },
+    Magic {
+        at: usize,
+        which: u8,
+    },
 }
 
 fn mutation() -> impl Strategy<Value = Mutation> {
@@ -168,25 +186,59 @@ fn the_sweep_loader_survives_mutated_sweeps() {
 
 /// A unit's fmi2DeSerializeFMUstate (postcard behind the GUID) on mutated
 /// states of the hook: refused or restored, never a crash of the master it
-/// is loaded into; a restored state may be stepped.
+/// is loaded into; a restored state may be stepped. Each input gets a fresh
+/// instance, so one that fails cannot poison the next (a panic inside a
+/// unit is fmi2Fatal, after which nothing of it may be called).
 #[test]
 fn a_unit_s_state_deserializer_survives_mutated_states() {
     let fmu = tailhook_interfaces::import::Fmu::open(&plugin("hook-rigid")).unwrap();
-    let mut inst = fmu.instantiate("fuzz", tailhook_interfaces::import::Verbosity::Quiet).unwrap();
+    let fresh = || {
+        let mut inst = fmu.instantiate("fuzz", tailhook_interfaces::import::Verbosity::Quiet).unwrap();
+        inst.setup_experiment(None, 0.0, None).unwrap();
+        inst.enter_initialization_mode().unwrap();
+        inst.exit_initialization_mode().unwrap();
+        inst.do_step(0.0, 1e-4, false).unwrap();
+        inst
+    };
+    let seed = {
+        let mut inst = fresh();
+        let state = inst.get_state().unwrap();
+        inst.serialize_state(&state).unwrap()
+    };
+    fuzz(&seed, |bytes| {
+        let mut inst = fresh();
+        if let Ok(s) = inst.deserialize_state(bytes) {
+            if inst.set_state(&s).is_ok() {
+                if let Err(e) = inst.do_step(1e-4, 1e-4, false) {
+                    assert_ne!(
+                        e.status,
+                        tailhook_interfaces::fmi2::fmi2Status::fmi2Fatal,
+                        "a restored state crashed: {e}"
+                    );
+                }
+            }
+        }
+    });
+}
+
+/// Regression (found by this fuzzer): a hook state with one bit flipped
+/// decoded, and its parameters asked for billions of sub-steps in the next
+/// fmi2DoStep (the run hung). A damaged state is now refused by its CRC-32:
+/// every single-bit flip of a real state, at every position.
+#[test]
+fn a_state_with_any_one_bit_flipped_is_refused() {
+    let fmu = tailhook_interfaces::import::Fmu::open(&plugin("hook-rigid")).unwrap();
+    let mut inst = fmu.instantiate("flip", tailhook_interfaces::import::Verbosity::Quiet).unwrap();
     inst.setup_experiment(None, 0.0, None).unwrap();
     inst.enter_initialization_mode().unwrap();
     inst.exit_initialization_mode().unwrap();
-    inst.do_step(0.0, 1e-4, false).unwrap();
     let state = inst.get_state().unwrap();
-    let seed = inst.serialize_state(&state).unwrap();
-    let inst = std::cell::RefCell::new(inst);
-    fuzz(&seed, |bytes| {
-        let mut i = inst.borrow_mut();
-        if let Ok(s) = i.deserialize_state(bytes) {
-            if i.set_state(&s).is_ok() {
-                let _ = i.do_step(1e-4, 1e-4, false);
-            }
-        }
-        i.set_state(&state).unwrap();
-    });
+    let bytes = inst.serialize_state(&state).unwrap();
+    assert!(inst.deserialize_state(&bytes).is_ok(), "the state itself is accepted");
+    for at in 0..bytes.len() {
+        let mut damaged = bytes.clone();
+        damaged[at] ^= 1 << (at % 8);
+        let e = inst.deserialize_state(&damaged).err().unwrap_or_else(|| panic!("byte {at} flipped: accepted"));
+        assert!(e.to_string().contains("damaged"), "byte {at}: {e}");
+    }
 }

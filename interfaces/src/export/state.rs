@@ -1,6 +1,9 @@
 //! FMU state: fmi2Get/Set/FreeFMUstate copy the whole instance (unit and values);
 //! fmi2Serialize/DeSerializeFMUstate write it as postcard bytes behind the GUID,
-//! so a state from another binary is refused instead of misread.
+//! so a state from another binary is refused instead of misread, followed by
+//! a CRC-32 of those bytes, so a damaged one is refused too. Regression (the
+//! fuzzer, tests/tests/fuzz.rs): a state with one bit flipped decoded into a
+//! hook whose parameters asked for billions of sub-steps in its next step.
 
 use super::instance::{CallError, Instance, Phase, with_instance};
 use crate::fmi2::*;
@@ -30,6 +33,41 @@ impl<U: Unit> SavedState<U> {
             time: inst.time,
             start_time: inst.start_time,
         }
+    }
+
+    /// Refuses a decoded state that is not one this instance could have
+    /// saved. Regression (found by the fuzzer, tests/tests/fuzz.rs): a state
+    /// one flipped bit away from a real one decoded as "step complete" with no
+    /// unit in it, and the next fmi2DoStep panicked (fmi2Fatal).
+    fn check_fits(&self, inst: &Instance<U>) -> Result<(), CallError> {
+        let v = &self.values;
+        let own = &inst.values;
+        if v.reals.len() != own.reals.len()
+            || v.integers.len() != own.integers.len()
+            || v.booleans.len() != own.booleans.len()
+            || v.strings.len() != own.strings.len()
+            || self.derivatives.by_vr.len() != own.reals.len()
+        {
+            return Err(CallError::error("serialized state has the wrong number of variables"));
+        }
+        if !STATE_PHASES.contains(&self.phase) {
+            return Err(CallError::error(format!(
+                "serialized state is in phase {:?}, not one a state is saved in",
+                self.phase
+            )));
+        }
+        let stepping = matches!(self.phase, Phase::StepComplete | Phase::Terminated);
+        if stepping != self.unit.is_some() {
+            return Err(CallError::error(format!(
+                "serialized state is in phase {:?} but {} a unit",
+                self.phase,
+                if stepping { "holds no" } else { "holds" }
+            )));
+        }
+        if !(self.time.is_finite() && self.start_time.is_finite()) {
+            return Err(CallError::error("serialized state's time is not finite"));
+        }
+        Ok(())
     }
 
     fn restore(&self, inst: &mut Instance<U>) {
@@ -108,7 +146,10 @@ pub unsafe fn free_fmu_state<U: Unit>(c: fmi2Component, state: *mut fmi2FMUstate
 }
 
 fn encode<U: Unit>(s: &SavedState<U>) -> Result<Vec<u8>, CallError> {
-    postcard::to_allocvec(s).map_err(|e| CallError::error(format!("state does not serialize: {e}")))
+    let mut bytes = postcard::to_allocvec(s).map_err(|e| CallError::error(format!("state does not serialize: {e}")))?;
+    let crc = crc32fast::hash(&bytes);
+    bytes.extend_from_slice(&crc.to_le_bytes());
+    Ok(bytes)
 }
 
 /// `fmi2SerializedFMUstateSize`.
@@ -176,17 +217,24 @@ pub unsafe fn de_serialize_fmu_state<U: Unit>(
                 return Err(CallError::error("byte buffer or FMUstate pointer is null"));
             }
             let data = std::slice::from_raw_parts(bytes as *const u8, size);
-            let saved: SavedState<U> = postcard::from_bytes(data)
+            let Some((data, crc)) = data.split_last_chunk::<4>() else {
+                return Err(CallError::error(format!("{size} bytes are too few for a serialized state")));
+            };
+            if crc32fast::hash(data) != u32::from_le_bytes(*crc) {
+                return Err(CallError::error("the serialized state is damaged (its CRC-32 does not match)"));
+            }
+            let (saved, rest): (SavedState<U>, &[u8]) = postcard::take_from_bytes(data)
                 .map_err(|e| CallError::error(format!("bytes are not a serialized state of this FMU: {e}")))?;
+            if !rest.is_empty() {
+                return Err(CallError::error(format!("{} bytes follow the serialized state", rest.len())));
+            }
             if saved.guid != inst.desc.guid {
                 return Err(CallError::error(format!(
                     "serialized state belongs to GUID {}, this FMU is {}",
                     saved.guid, inst.desc.guid
                 )));
             }
-            if saved.values.reals.len() != inst.values.reals.len() {
-                return Err(CallError::error("serialized state has the wrong number of variables"));
-            }
+            saved.check_fits(inst)?;
             if (*state).is_null() {
                 *state = Box::into_raw(Box::new(saved)) as fmi2FMUstate;
             } else {
