@@ -39,6 +39,9 @@ pub struct RunOutcome {
     /// Why the recording could not be written (path, OS error, simulated
     /// time), which stopped the run there.
     pub recording_failure: Option<String>,
+    /// A unit refused its parameters when initialized: the scenario is bad
+    /// input (the same message `tailhook check` gives). `failure` says it too.
+    pub refused: Option<ScenarioError>,
     pub summary_path: PathBuf,
     pub recording_path: PathBuf,
 }
@@ -184,6 +187,11 @@ pub fn run(scenario: &Scenario, opts: &RunOptions) -> Result<RunOutcome, RunErro
     let mut simulated_until = clock.start;
     let mut interrupted = None;
     let mut failure = sys.initialize(&clock).err();
+    // A unit refusing its parameters at initialization is bad input, as
+    // `tailhook check` reports it (exit 2), not a failure of the simulation.
+    let refused = failure.as_ref().map(|f| {
+        ScenarioError::at(&scenario.file, format!("units.{}", f.unit), format!("initialization failed: {}", f.message))
+    });
     let t0 = Clock::seconds(clock.start);
     let rolls_back = algo.needs_rollback() || control.is_some() || (master.extrapolation >= 2 && sys.can_roll_back());
     if failure.is_none() && rolls_back {
@@ -334,7 +342,7 @@ pub fn run(scenario: &Scenario, opts: &RunOptions) -> Result<RunOutcome, RunErro
         "recording": "recording.mcap",
     });
     write_atomically(&summary_path, &summary).map_err(io(&summary_path))?;
-    Ok(RunOutcome { summary, failure, interrupted, recording_failure: io_error, summary_path, recording_path })
+    Ok(RunOutcome { summary, failure, interrupted, recording_failure: io_error, refused, summary_path, recording_path })
 }
 
 /// Writes `value` to `path` through a temporary file renamed over it, so

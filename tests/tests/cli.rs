@@ -187,3 +187,33 @@ fn set_plugin_swaps_the_fidelity_level() {
     let e = text(&o.stderr);
     assert!(e.contains("units.hoook.plugin") && e.contains("unknown unit \"hoook\""), "{e}");
 }
+
+/// Regression (issue 16, item 12): a parameter a unit refuses when it is
+/// initialized (a negative spring stiffness) made `run` exit 1, a failed
+/// simulation, where `check` exits 2, bad input. Both now say 2 with the
+/// same message naming the unit and the unit's reason; the run's summary
+/// says "failed" with the failure.
+#[test]
+fn a_refused_parameter_is_bad_input_for_run_as_for_check() {
+    let d = tempfile::tempdir().unwrap();
+    tailhook_tests::build_c_fixture(&d.path().join("osc"), &[]);
+    let scenario = d.path().join("negative_k.toml");
+    std::fs::write(
+        &scenario,
+        "[master]\nalgorithm = \"jacobi\"\nmacro_step = 1e-3\nstop_time = 0.1\n\
+         [units.osc]\nplugin = \"./osc\"\nparameters = { k = -1.0 }\ninputs = { F = 0.0 }\n",
+    )
+    .unwrap();
+    let out = d.path().join("out");
+    let run = tailhook(&["run", scenario.to_str().unwrap(), "--out", out.to_str().unwrap()]);
+    let check = tailhook(&["check", scenario.to_str().unwrap()]);
+    assert_eq!((run.status.code(), check.status.code()), (Some(2), Some(2)));
+    let (r, c) = (text(&run.stderr), text(&check.stderr));
+    assert!(c.contains("units.osc") && c.contains("k must be >= 0"), "{c}");
+    // `run` also echoes the unit's own log line (warnings are shown there).
+    let error = |t: &str| t.lines().filter(|l| l.starts_with("error: ")).map(String::from).collect::<Vec<_>>();
+    assert_eq!(error(&r), error(&c), "run and check say the same");
+    let s: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    assert_eq!(s["status"], "failed");
+}

@@ -60,6 +60,10 @@ pub fn main(
         );
         return Ok(Outcome::Interrupted(signal));
     }
+    if let Some(e) = &outcome.refused {
+        // Exit 2, as `tailhook check` would: the summary says "failed" too.
+        return Err(e.to_string());
+    }
     if let Some(f) = &outcome.failure {
         eprintln!("run failed: {f}");
         eprintln!(
