@@ -1,33 +1,41 @@
-//! Contact geometry that one unit publishes and another uses (DESIGN.md
-//! section 3, "contact coupling at shared interface nodes").
+//! The contact shape a body publishes on its node, so a unit that touches
+//! it uses the shape the body has (DESIGN.md section 3, "contact coupling at
+//! shared interface nodes").
 //!
 //! The hook head is a chain of [`HEAD_CAPSULE_COUNT`] capsules in the head
 //! frame (origin at the hook point, x towards the pivot along the shank, z the
-//! hook's normal, y lateral; the frame of the `head` node). Both hook levels
-//! declare it as parameters with [`declare_head_geometry`] and the cable unit
-//! declares the same names, so a scenario sets the geometry once per side and
-//! both read it with [`read_head_geometry`]; the capsules' order names the
-//! hook region a contact is on ([`HEAD_REGIONS`]).
+//! hook's normal, y lateral; the frame of the `head` node). The body that owns
+//! the node outputs the chain as three node components, `capsule_a`,
+//! `capsule_b` ([`HEAD_CAPSULE_COUNT`] x 3 each, capsule k's point i at
+//! element 3k + i + 1) and `capsule_radius`; the unit on the other side
+//! declares them as inputs, and a node join wires them with the kinematics.
+//! So one place sets the shape (the hook's own parameters) and the other
+//! side cannot hold another: an input is connected or fixed, never a second
+//! copy of a default. What the shape is, and why, is the hook's business
+//! (`tailhook-hook`, `head.rs`); this module is only the contract.
 //!
 //! The cable returns the contact point in the head frame as the extra node
 //! component `head.contact_point[1..3]` ([`HEAD_CONTACT_POINT`]) and the hook
 //! outputs its effective translational mass at the head as
 //! `head.effective_mass[1]` ([`HEAD_EFFECTIVE_MASS`]), so the cable can carry
-//! a local proxy of the hook through its sub-steps. A node join wires both.
+//! a local proxy of the hook through its sub-steps.
 
+use crate::nodes::signal;
 use crate::variables::{RealRef, Values, VariableTable};
 use serde::{Deserialize, Serialize};
 
 /// Number of capsules in the hook head chain.
 pub const HEAD_CAPSULE_COUNT: usize = 4;
 
-/// Hook regions, one per capsule, from the hook point towards the pivot.
-pub const HEAD_REGIONS: [&str; HEAD_CAPSULE_COUNT] = ["head", "groove", "head-shank junction", "shank"];
-
 /// Component symbol of the contact point on the head, head frame, m.
 pub const HEAD_CONTACT_POINT: &str = "contact_point";
 /// Component symbol of the hook's effective mass at the head, kg.
 pub const HEAD_EFFECTIVE_MASS: &str = "effective_mass";
+/// Component symbols of the head's capsule chain: end points a and b
+/// (3 per capsule), head frame, m; and radii, m.
+pub const HEAD_CAPSULE_A: &str = "capsule_a";
+pub const HEAD_CAPSULE_B: &str = "capsule_b";
+pub const HEAD_CAPSULE_RADIUS: &str = "capsule_radius";
 
 /// A capsule: the points within `radius` of the segment a-b. Frame and units
 /// as the chain's (head frame, m).
@@ -44,47 +52,16 @@ pub struct HeadGeometry {
     pub capsules: [Capsule; HEAD_CAPSULE_COUNT],
 }
 
-impl Default for HeadGeometry {
-    /// An X-47B-class hook point [E, engineering estimate]: the head, a
-    /// 25 mm radius lip from the hook point reaching 120 mm forward (head
-    /// frame -z, the side that meets the pendant; 3.4 pendant diameters),
-    /// nearly square to the shank (20 mm towards the pivot: a lip leaning
-    /// 60 mm back let the engaged pendant go in the engagement scenario).
-    /// Reaching 100 mm, the pendant met the lip's rounded end at 2 deg of
-    /// roll and with hook-fe, friction held it there and the rising head
-    /// rode over it (README, "The arrested landing": the catch turns on
-    /// 20 mm of the lip's shape, which the seed does not give);
-    /// the groove (throat) behind it along the shank line, 20 mm radius,
-    /// where a 17.5 mm radius pendant sits, held by the lip; then the 40 mm
-    /// radius head-shank junction and the 45 mm radius shank tube.
-    ///
-    /// Why the lip: a straight chain lets an engaged pendant slide along the
-    /// shank and off past the hook point, because the arresting pull has a
-    /// component towards the point whenever the shank trails (seen: the
-    /// engagement scenario lost the pendant 50 ms after catching it).
-    fn default() -> Self {
-        let cap = |a: [f64; 3], b: [f64; 3], radius: f64| Capsule { a, b, radius };
-        Self {
-            capsules: [
-                cap([0.0, 0.0, 0.0], [0.02, 0.0, -0.12], 0.025),
-                cap([0.03, 0.0, 0.0], [0.12, 0.0, 0.0], 0.02),
-                cap([0.12, 0.0, 0.0], [0.26, 0.0, 0.0], 0.04),
-                cap([0.26, 0.0, 0.0], [1.0, 0.0, 0.0], 0.045),
-            ],
-        }
-    }
-}
-
 impl HeadGeometry {
-    /// Checks that every radius is positive and every value finite.
-    pub fn validate(&self) -> Result<(), String> {
+    /// Checks that every radius is positive and every value finite; `name`
+    /// says how capsule k (1-based) is called where the values came from.
+    pub fn validate_named(&self, name: impl Fn(usize) -> String) -> Result<(), String> {
         for (k, c) in self.capsules.iter().enumerate() {
             let finite = c.a.iter().chain(&c.b).all(|x| x.is_finite());
             if !(finite && c.radius.is_finite() && c.radius > 0.0) {
                 return Err(format!(
-                    "head_capsule[{}] ({}): expected finite end points and a positive radius, got a = {:?}, b = {:?}, radius = {}",
-                    k + 1,
-                    HEAD_REGIONS[k],
+                    "{}: expected finite end points and a positive radius, got a = {:?}, b = {:?}, radius = {}",
+                    name(k + 1),
                     c.a,
                     c.b,
                     c.radius
@@ -95,51 +72,72 @@ impl HeadGeometry {
     }
 }
 
-/// Parameter handles of a [`HeadGeometry`].
+/// Handles of a chain published on (outputs) or read from (inputs) a node.
 #[derive(Debug, Clone, Copy)]
-pub struct HeadGeometryRefs {
+pub struct HeadShapeRefs {
     a: [[RealRef; 3]; HEAD_CAPSULE_COUNT],
     b: [[RealRef; 3]; HEAD_CAPSULE_COUNT],
     radius: [RealRef; HEAD_CAPSULE_COUNT],
 }
 
-/// Declares `head_capsule[k].a[i]`, `head_capsule[k].b[i]` and
-/// `head_capsule[k].radius` (k = 1..4, i = 1..3) with `defaults`.
-pub fn declare_head_geometry(t: &mut VariableTable, defaults: &HeadGeometry) -> HeadGeometryRefs {
-    let axes = ["x", "y", "z"];
-    let end = |t: &mut VariableTable, k: usize, which: &str, x: [f64; 3]| {
-        [0, 1, 2].map(|i| {
-            t.parameter(
-                &format!("head_capsule[{}].{which}[{}]", k + 1, i + 1),
-                x[i],
-                "m",
-                &format!("hook head capsule {} ({}) end {which}, head frame {}", k + 1, HEAD_REGIONS[k], axes[i]),
-            )
-        })
-    };
-    let c = &defaults.capsules;
-    HeadGeometryRefs {
-        a: std::array::from_fn(|k| end(t, k, "a", c[k].a)),
-        b: std::array::from_fn(|k| end(t, k, "b", c[k].b)),
-        radius: std::array::from_fn(|k| {
-            t.parameter(
-                &format!("head_capsule[{}].radius", k + 1),
-                c[k].radius,
-                "m",
-                &format!("hook head capsule {} ({}) radius", k + 1, HEAD_REGIONS[k]),
-            )
-        }),
-    }
+/// Which side of the contract a unit declares.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ShapeSide {
+    /// The body that has the shape outputs it.
+    Publishes,
+    /// The unit that touches the body reads it.
+    Reads,
 }
 
-/// Reads the geometry back from the unit's values.
-pub fn read_head_geometry(r: &HeadGeometryRefs, v: &Values) -> HeadGeometry {
-    HeadGeometry {
-        capsules: std::array::from_fn(|k| Capsule {
-            a: v.vec3(&r.a[k]),
-            b: v.vec3(&r.b[k]),
-            radius: v.real(r.radius[k]),
-        }),
+/// Declares the chain's node components on `node` (`node.capsule_a[1..12]`,
+/// `node.capsule_b[1..12]`, `node.capsule_radius[1..4]`).
+pub fn declare_head_shape(t: &mut VariableTable, node: &str, side: ShapeSide) -> HeadShapeRefs {
+    let axes = ["x", "y", "z"];
+    let mut var = |symbol: &str, index: usize, what: String| {
+        let name = signal(node, symbol, index);
+        match side {
+            ShapeSide::Publishes => t.output(&name, "m", &what),
+            ShapeSide::Reads => t.input(&name, 0.0, "m", &what),
+        }
+    };
+    let a = std::array::from_fn(|k| {
+        [0, 1, 2]
+            .map(|i| var(HEAD_CAPSULE_A, 3 * k + i, format!("head capsule {} end a, head frame {}", k + 1, axes[i])))
+    });
+    let b = std::array::from_fn(|k| {
+        [0, 1, 2]
+            .map(|i| var(HEAD_CAPSULE_B, 3 * k + i, format!("head capsule {} end b, head frame {}", k + 1, axes[i])))
+    });
+    let radius = std::array::from_fn(|k| var(HEAD_CAPSULE_RADIUS, k, format!("head capsule {} radius", k + 1)));
+    HeadShapeRefs { a, b, radius }
+}
+
+impl HeadShapeRefs {
+    /// The chain from the unit's values (`value` reads one).
+    pub fn read(&self, value: impl Fn(RealRef) -> f64) -> HeadGeometry {
+        HeadGeometry {
+            capsules: std::array::from_fn(|k| Capsule {
+                a: self.a[k].map(&value),
+                b: self.b[k].map(&value),
+                radius: value(self.radius[k]),
+            }),
+        }
+    }
+
+    /// Writes the chain into the unit's values (the publishing side).
+    pub fn write(&self, values: &mut Values, g: &HeadGeometry) {
+        for (k, c) in g.capsules.iter().enumerate() {
+            for i in 0..3 {
+                values.set_real(self.a[k][i], c.a[i]);
+                values.set_real(self.b[k][i], c.b[i]);
+            }
+            values.set_real(self.radius[k], c.radius);
+        }
+    }
+
+    /// The variable name of capsule k's (1-based) radius on `node`, for messages.
+    pub fn radius_name(node: &str, k: usize) -> String {
+        signal(node, HEAD_CAPSULE_RADIUS, k - 1)
     }
 }
 
@@ -147,23 +145,31 @@ pub fn read_head_geometry(r: &HeadGeometryRefs, v: &Values) -> HeadGeometry {
 mod tests {
     use super::*;
 
+    fn chain() -> HeadGeometry {
+        let cap = |z0: f64, z1: f64, radius: f64| Capsule { a: [0.0, 0.0, z0], b: [0.0, 0.0, z1], radius };
+        HeadGeometry { capsules: [cap(0.0, 0.1, 0.02), cap(0.1, 0.2, 0.03), cap(0.2, 0.3, 0.04), cap(0.3, 1.0, 0.05)] }
+    }
+
     #[test]
-    fn declared_names_read_back_the_values_set() {
+    fn a_published_chain_reads_back_through_the_same_names() {
         let mut t = VariableTable::new();
-        let refs = declare_head_geometry(&mut t, &HeadGeometry::default());
+        let out = declare_head_shape(&mut t, "head", ShapeSide::Publishes);
         let mut v = t.start_values();
-        assert_eq!(read_head_geometry(&refs, &v), HeadGeometry::default());
-        let radius = t.variables().iter().find(|s| s.name == "head_capsule[2].radius").expect("declared");
-        assert_eq!(radius.unit.as_deref(), Some("m"));
-        v.set_real(refs.radius[1], 0.05);
-        assert_eq!(read_head_geometry(&refs, &v).capsules[1].radius, 0.05);
+        out.write(&mut v, &chain());
+        assert_eq!(out.read(|r| v.real(r)), chain());
+        let names: Vec<&str> = t.variables().iter().map(|s| s.name.as_str()).collect();
+        assert!(names.contains(&"head.capsule_a[12]") && names.contains(&"head.capsule_radius[4]"), "{names:?}");
+        let mut inputs = VariableTable::new();
+        declare_head_shape(&mut inputs, "head", ShapeSide::Reads);
+        let same: Vec<&str> = inputs.variables().iter().map(|s| s.name.as_str()).collect();
+        assert_eq!(names, same, "both sides declare the same names, so a join wires them");
     }
 
     #[test]
     fn a_zero_radius_is_refused_with_the_capsule_named() {
-        let mut g = HeadGeometry::default();
+        let mut g = chain();
         g.capsules[1].radius = 0.0;
-        let e = g.validate().expect_err("zero radius");
-        assert!(e.contains("head_capsule[2] (groove)"), "{e}");
+        let e = g.validate_named(|k| HeadShapeRefs::radius_name("head", k)).expect_err("zero radius");
+        assert!(e.contains("head.capsule_radius[2]"), "{e}");
     }
 }

@@ -8,7 +8,8 @@
 //! - [`export_fmu!`] and [`export`]: every fmi2* symbol for a `Unit`;
 //! - [`model_description`]: modelDescription.xml, generated and parsed;
 //! - [`import`]: loading any FMU (plugin, folder or `.fmu`) and calling it;
-//! - [`contact_geometry`]: the hook head capsule chain units share;
+//! - [`contact_geometry`]: the node components a body publishes its contact
+//!   shape with (the hook head's capsule chain) and a toucher reads;
 //! - [`harness`]: driving a `Unit` directly in its own crate's tests.
 
 pub mod contact_geometry;

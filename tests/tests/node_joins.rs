@@ -153,3 +153,55 @@ b = "cable.head"
         assert!(names.iter().any(|(a, b)| a == from && b == to), "{from} -> {to} missing in {names:?}");
     }
 }
+
+/// Regression (issue 17, item 1): the hook and the cable each declared the
+/// head's capsule chain as parameters and read their own copy, so `--set
+/// hook.head_capsule[1].b[3]=...` moved the hook's stress regions and left
+/// the cable's contact on the default, silently. The hook now publishes the
+/// chain on its head node and the cable reads it there: one value, set once,
+/// reaches both.
+#[test]
+fn a_head_capsule_set_on_the_hook_reaches_the_cable_s_contact() {
+    tailhook_tests::ensure_plugins();
+    let d = tempfile::tempdir().unwrap();
+    let text = r#"
+[master]
+algorithm = "gauss-seidel"
+macro_step = 1e-4
+stop_time = 1e-3
+
+[units.driver]
+plugin = "kinematic-driver"
+parameters = { "r0[3]" = 1.4 }
+
+[units.hook]
+plugin = "hook-rigid"
+
+[units.cable]
+plugin = "cable-string"
+inputs = { "tire_nlg.*" = 0.0, "tire_mlg_left.*" = 0.0, "tire_mlg_right.*" = 0.0 }
+
+[[joins]]
+a = "driver.drive"
+b = "hook.pivot"
+
+[[joins]]
+a = "hook.head"
+b = "cable.head"
+"#;
+    let file = tailhook_tests::write_scenario(d.path(), "s.toml", text);
+    let scenario = tailhook_master::scenario::load(&file).unwrap();
+    let lip = tailhook_master::system::Override::parse("hook.head_capsule[1].b[3]=-0.15").unwrap();
+    let mut sys = tailhook_master::check(&scenario, &[lip]).unwrap_or_else(|e| panic!("{e}"));
+    let cable = sys.units.iter().position(|u| u.name == "cable").unwrap();
+    sys.gather_inputs(cable, None);
+    let u = &sys.units[cable];
+    let input = |name: &str| {
+        let k = u.inputs.iter().position(|s| s.name == name).unwrap_or_else(|| panic!("no input {name}"));
+        u.input_values[k]
+    };
+    // Capsule 1's end b is elements 1..3 of head.capsule_b; its z the third.
+    assert_eq!(input("head.capsule_b[3]"), -0.15, "the cable touches the lip the hook was given");
+    assert_eq!(input("head.capsule_radius[1]"), 0.025, "and the rest of the hook's shape");
+    assert!(u.inputs.iter().all(|s| !s.name.starts_with("head_capsule")), "the cable keeps no copy");
+}

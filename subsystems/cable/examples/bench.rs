@@ -8,8 +8,8 @@
 use std::time::Instant;
 use tailhook_arresting_gear::ArrestingGearParams;
 use tailhook_cable::Pendant;
+use tailhook_cable::contact::hook::upright_post;
 use tailhook_cable::params::CableParams;
-use tailhook_interfaces::contact_geometry::HeadGeometry;
 
 fn main() {
     println!("level         element  elements  sub-step     wall/sim-s   element-updates/s");
@@ -17,8 +17,7 @@ fn main() {
         for element in [0.1, 0.05, 0.025] {
             // Settled on its supports first (not timed), as a scenario starts.
             let p = CableParams { element_length: element, ..CableParams::default() };
-            let mut pendant =
-                Pendant::new(p, ArrestingGearParams::default(), HeadGeometry::default(), bending, true).unwrap();
+            let mut pendant = Pendant::new(p, ArrestingGearParams::default(), upright_post(), bending, true).unwrap();
             let dt = pendant.stable_step();
             // About 3e8 element updates per case.
             let steps = (3e8 / pendant.rope.elements() as f64) as usize;

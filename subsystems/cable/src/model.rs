@@ -26,7 +26,7 @@ use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 use tailhook_arresting_gear::{ArrestingGear, ArrestingGearParams};
 use tailhook_interfaces::UnitError;
-use tailhook_interfaces::contact_geometry::HeadGeometry;
+use tailhook_interfaces::contact_geometry::{HeadGeometry, HeadShapeRefs};
 
 /// Damping used while settling the pendant at initialization, 1/s: near
 /// critical for the 7 m spans' fundamental (omega = pi c_t / s, about 15 rad/s).
@@ -134,7 +134,6 @@ impl Pendant {
     ) -> Result<Self, UnitError> {
         params.validate()?;
         gear_params.validate().map_err(gear_error)?;
-        geometry.validate().map_err(UnitError::new)?;
         let p = params;
         let half = gear_params.half_span;
         for (k, y) in p.support_y.iter().enumerate() {
@@ -302,6 +301,19 @@ impl Pendant {
 
     /// The largest stable sub-step, s: the chain with its contact springs
     /// (SAFETY_FACTOR of 2 / omega_max), the gear's own limit and max_substep.
+    /// Takes the struck head's capsule chain (from the head node's inputs)
+    /// for the contacts; refuses one that is not a shape, naming the input.
+    pub fn set_head_geometry(&mut self, geometry: HeadGeometry) -> Result<(), UnitError> {
+        geometry.validate_named(|k| HeadShapeRefs::radius_name("head", k)).map_err(|e| {
+            UnitError::new(format!(
+                "the head's contact shape, {e}: join cable.head to a node that publishes it (the hook's head) \
+                 or fix the head.capsule_* inputs"
+            ))
+        })?;
+        self.hook.geometry = geometry;
+        Ok(())
+    }
+
     pub fn stable_step(&self) -> f64 {
         let mut dt = self.rope.stable_step(self.contact_stiffness).min(self.params.max_substep);
         if let Some(g) = &self.gear {

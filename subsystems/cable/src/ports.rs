@@ -6,7 +6,7 @@ use crate::param_table::{Access, GearField, cable_fields, gear_fields, gear_inte
 use crate::params::CableParams;
 use tailhook_arresting_gear::ArrestingGearParams;
 use tailhook_interfaces::contact_geometry::{
-    HEAD_CONTACT_POINT, HEAD_EFFECTIVE_MASS, HeadGeometry, HeadGeometryRefs, declare_head_geometry,
+    HEAD_CONTACT_POINT, HEAD_EFFECTIVE_MASS, HeadShapeRefs, ShapeSide, declare_head_shape,
 };
 use tailhook_interfaces::nodes::{NodeLoad, signal};
 use tailhook_interfaces::{BooleanRef, IntegerRef, RealRef, UnitError, Values, VariableTable};
@@ -118,7 +118,9 @@ pub struct CablePorts {
     pub gear_params: Vec<(RealRef, GearField)>,
     pub gear_integers: Vec<(IntegerRef, &'static str, Access<ArrestingGearParams, u32>)>,
     pub gear_enabled: BooleanRef,
-    pub geometry: HeadGeometryRefs,
+    /// The struck body's capsule chain, read from the `head` node (the hook
+    /// publishes it; a scenario without one fixes these inputs).
+    pub geometry: HeadShapeRefs,
     pub head: NodeLoad,
     pub head_contact_point: [RealRef; 3],
     pub head_effective_mass: RealRef,
@@ -300,8 +302,8 @@ pub fn declare(t: &mut VariableTable) -> CablePorts {
         .collect();
     let gear_enabled =
         t.boolean_parameter("gear_enabled", true, "couple the pendant ends to the MK7-3 gear (false: ends held)");
-    let geometry = declare_head_geometry(t, &HeadGeometry::default());
     let head = t.node_load("head", "hook head frame at the hook point");
+    let geometry = declare_head_shape(t, "head", ShapeSide::Reads);
     let head_contact_point = [0, 1, 2]
         .map(|i| t.output(&signal("head", HEAD_CONTACT_POINT, i), "m", "hook-cable contact point, head frame"));
     let head_effective_mass = t.input(

@@ -18,7 +18,6 @@ use crate::model::{Loads, Pendant};
 use crate::ports::{CablePorts, OUTPUT_POINTS, declare, read};
 use nalgebra::{Quaternion, UnitQuaternion, Vector3};
 use serde::{Deserialize, Serialize};
-use tailhook_interfaces::contact_geometry::read_head_geometry;
 use tailhook_interfaces::nodes::NodeLoad;
 use tailhook_interfaces::{RealRef, StepIo, Unit, UnitError, UnitInfo, Values, VariableTable};
 
@@ -87,7 +86,10 @@ impl CableCore {
 
     pub fn initialize(ports: &CablePorts, values: &mut Values, bending: bool) -> Result<Self, UnitError> {
         let (params, gear, with_gear) = read(ports, values)?;
-        let geometry = read_head_geometry(&ports.geometry, values);
+        // The head's shape arrives on the head node: at initialization it may
+        // not have yet (the hook initialized after the cable), so it is
+        // checked when it is used, every step.
+        let geometry = ports.geometry.read(|r| values.real(r));
         let pendant = Pendant::new(params, gear, geometry, bending, with_gear)?;
         let core = Self {
             pendant,
@@ -111,6 +113,11 @@ impl CableCore {
         let n = (h / dt).ceil().max(1.0) as usize;
         let hs = h / n as f64;
         let mass = io.input(ports.head_effective_mass);
+        // A head that is there (a unit quaternion on the node) brings its
+        // shape; none (a scenario that fixes `head.*` to 0) needs none.
+        if head_pose(&ports.head, mass, &|r| io.input(r)).is_some() {
+            self.pendant.set_head_geometry(ports.geometry.read(|r| io.input(r)))?;
+        }
         let (mut delta, mut delta_v) = (Vector3::zeros(), Vector3::zeros());
         let mut sum = Loads::default();
         let mut point_weight = 0.0;

@@ -25,10 +25,10 @@ fn run(h: f64, proxy: bool) -> Outcome {
     let mut u = UnitHarness::<CableString>::new();
     // The capsule chain standing up from the hook point (head frame = deck
     // frame here), as in scenarios/validation/arrest_point_mass.toml.
-    for (k, (a, b)) in [(0.0, 0.08), (0.08, 0.16), (0.16, 0.26), (0.26, 1.0)].into_iter().enumerate() {
-        u.set_vec(&format!("head_capsule[{}].a", k + 1), &[0.0, 0.0, a]);
-        u.set_vec(&format!("head_capsule[{}].b", k + 1), &[0.0, 0.0, b]);
-    }
+    let ends = [(0.0, 0.08), (0.08, 0.16), (0.16, 0.26), (0.26, 1.0)];
+    u.set_vec("head.capsule_a", &ends.iter().flat_map(|(a, _)| [0.0, 0.0, *a]).collect::<Vec<f64>>());
+    u.set_vec("head.capsule_b", &ends.iter().flat_map(|(_, b)| [0.0, 0.0, *b]).collect::<Vec<f64>>());
+    u.set_vec("head.capsule_radius", &[0.025, 0.02, 0.04, 0.045]);
     u.set("head.effective_mass[1]", if proxy { MASS } else { 0.0 });
     let (mut x, mut v) = (-0.2, 60.0);
     let set_head = |u: &mut UnitHarness<CableString>, x: f64, v: f64, a: f64| {

@@ -2,9 +2,9 @@
 //! conservation without damping, and the refusal of bad parameters.
 
 use tailhook_arresting_gear::ArrestingGearParams;
+use tailhook_cable::contact::hook::upright_post;
 use tailhook_cable::params::CableParams;
 use tailhook_cable::{CableString, Pendant};
-use tailhook_interfaces::contact_geometry::HeadGeometry;
 use tailhook_interfaces::harness::UnitHarness;
 
 #[test]
@@ -12,7 +12,7 @@ fn static_sag_between_supports_matches_the_catenary() {
     // Settled long enough that the slowest span mode (about 15 rad/s at
     // alpha = 30 1/s) has decayed by e^-20 or more.
     let p = CableParams { settle_time: 3.0, ..CableParams::default() };
-    let pendant = Pendant::new(p, ArrestingGearParams::default(), HeadGeometry::default(), false, false).unwrap();
+    let pendant = Pendant::new(p, ArrestingGearParams::default(), upright_post(), false, false).unwrap();
     let rope = &pendant.rope;
     let (a, b) = (pendant.supports.node[1], pendant.supports.node[2]);
     let mid = (a + b) / 2;
@@ -54,7 +54,7 @@ fn energy_drift(bending: bool) -> (f64, f64) {
     let mut p = CableParams { settle_time: 0.0, support_damping: 0.0, axial_damping: 0.0, ..CableParams::default() };
     p.deck.damping_ratio = 0.0;
     p.deck.friction = 0.0;
-    let mut pendant = Pendant::new(p, ArrestingGearParams::default(), HeadGeometry::default(), bending, false).unwrap();
+    let mut pendant = Pendant::new(p, ArrestingGearParams::default(), upright_post(), bending, false).unwrap();
     let dt = pendant.stable_step();
     let steps = (0.5 / dt) as usize;
     let (mut worst, mut peak) = (0.0f64, 0.0f64);
@@ -104,8 +104,27 @@ fn bad_parameters_are_refused_with_the_parameter_named() {
     assert!(e.contains("\"gear.reeving_ratio\" = 0"), "{e}");
     let e = init_error(|h| h.set("mass_per_length", f64::NAN));
     assert!(e.contains("\"mass_per_length\""), "{e}");
-    let e = init_error(|h| h.set("head_capsule[2].radius", 0.0));
-    assert!(e.contains("head_capsule[2]"), "{e}");
+}
+
+/// The head's shape comes from the head node's inputs (the hook publishes
+/// it); one that is not a shape is refused at the step that would use it,
+/// naming the input and where it should come from.
+#[test]
+fn a_head_shape_with_a_zero_radius_is_refused_naming_the_input() {
+    let mut h = UnitHarness::<CableString>::new();
+    h.set("settle_time", 0.0);
+    let post = upright_post();
+    let flat = |f: fn(&tailhook_interfaces::contact_geometry::Capsule) -> [f64; 3]| {
+        post.capsules.iter().flat_map(f).collect::<Vec<f64>>()
+    };
+    h.set_vec("head.capsule_a", &flat(|c| c.a));
+    h.set_vec("head.capsule_b", &flat(|c| c.b));
+    h.set_vec("head.capsule_radius", &[0.02, 0.0, 0.02, 0.02]);
+    h.set_vec("head.q", &[1.0, 0.0, 0.0, 0.0]);
+    h.set_vec("head.r", &[-5.0, 0.0, 0.5]);
+    h.initialize().expect("the shape is checked where it is used");
+    let e = h.step(1e-4).expect_err("zero radius accepted").message;
+    assert!(e.contains("head.capsule_radius[2]") && e.contains("join cable.head"), "{e}");
 }
 
 #[test]
@@ -118,7 +137,7 @@ fn the_cable_slaps_the_deck_and_rebounds() {
     // energy out (damping ratio 0.2) and let it rebound: the stretched span
     // springs back up off the deck.
     let p = CableParams::default();
-    let mut pendant = Pendant::new(p, ArrestingGearParams::default(), HeadGeometry::default(), true, false).unwrap();
+    let mut pendant = Pendant::new(p, ArrestingGearParams::default(), upright_post(), true, false).unwrap();
     let (a, b) = (pendant.supports.node[1], pendant.supports.node[2]);
     let mid = (a + b) / 2;
     for i in a + 1..b {
@@ -162,7 +181,7 @@ fn the_cable_slaps_the_deck_and_rebounds() {
 fn a_pretensioned_pendant_holds_at_battery() {
     for pretension in [5e3, 20e3] {
         let p = CableParams { pretension, ..CableParams::default() };
-        let mut pendant = Pendant::new(p, ArrestingGearParams::default(), HeadGeometry::default(), true, true).unwrap();
+        let mut pendant = Pendant::new(p, ArrestingGearParams::default(), upright_post(), true, true).unwrap();
         let centre = pendant.rope.elements() / 2;
         let dt = pendant.stable_step();
         let steps = (1.0 / dt).ceil() as usize;

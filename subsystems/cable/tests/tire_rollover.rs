@@ -40,6 +40,8 @@ fn roll_at<U: Unit>(core: fn(&U) -> &CableCore, z: impl Fn(f64) -> f64, loaded: 
     // gear_enabled, the unit's only Boolean: ends held (the rollover does
     // not need the engine).
     h.values.booleans[0] = false;
+    // No hook head in this test (a zero quaternion on the head node).
+    h.set_vec("head.q", &[0.0; 4]);
     h.initialize().unwrap();
     let w = "tire_mlg_right";
     let radius = 0.0349 / 2.0;

@@ -22,6 +22,7 @@
 pub mod damper;
 pub mod dynamics;
 pub mod fe;
+pub mod head;
 pub mod kinematics;
 pub mod modal_stress;
 pub mod params;

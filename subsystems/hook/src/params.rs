@@ -133,7 +133,7 @@ impl Default for HookParams {
             max_substep: 1e-4,
             stress_mode_frequency: 0.0,
             stress_mode_damping: 0.02,
-            head: HeadGeometry::default(),
+            head: crate::head::default_head(),
         }
     }
 }
@@ -240,7 +240,7 @@ impl HookParams {
         ] {
             finite(name, x)?;
         }
-        self.head.validate().map_err(UnitError::new)?;
+        self.head.validate_named(crate::head::capsule_name).map_err(UnitError::new)?;
         finite("stress_mode_frequency", self.stress_mode_frequency)?;
         if !(0.0..1.0).contains(&self.stress_mode_damping) {
             return Err(UnitError::parameter("stress_mode_damping", self.stress_mode_damping, "0 <= zeta < 1"));

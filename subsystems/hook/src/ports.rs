@@ -8,10 +8,11 @@
 //! first four from its mesh and reports them as outputs.
 
 use crate::damper::HoldDownDamper;
+use crate::head::{HeadParamRefs, declare_head_parameters, read_head_parameters};
 use crate::params::HookParams;
 use crate::regions::STRESS_STATIONS;
 use tailhook_interfaces::contact_geometry::{
-    HEAD_CONTACT_POINT, HEAD_EFFECTIVE_MASS, HeadGeometry, HeadGeometryRefs, declare_head_geometry,
+    HEAD_CONTACT_POINT, HEAD_EFFECTIVE_MASS, HeadGeometry, HeadShapeRefs, ShapeSide, declare_head_shape,
 };
 use tailhook_interfaces::nodes::{NodeLoad, NodeMotion};
 use tailhook_interfaces::{RealRef, Values, VariableTable};
@@ -68,7 +69,7 @@ pub struct ParamPorts {
     max_substep: Option<RealRef>,
     stress_mode_frequency: Option<RealRef>,
     stress_mode_damping: Option<RealRef>,
-    pub geometry: HeadGeometryRefs,
+    pub geometry: HeadParamRefs,
 }
 
 /// Output handles besides the nodes.
@@ -112,6 +113,9 @@ pub struct HookPorts {
     pub head: NodeMotion,
     /// Where the cable's load acts, head frame, m (`head.contact_point[1..3]`).
     pub head_contact_point: [RealRef; 3],
+    /// The head's capsule chain as published on the `head` node, so the
+    /// cable touches the shape these parameters give (see [`crate::head`]).
+    pub head_shape: HeadShapeRefs,
     pub outputs: OutputPorts,
 }
 
@@ -135,8 +139,15 @@ impl HookPorts {
         // the pivot load's direct dependence on the head load is not
         // declared, so the master's order stays fuselage -> hook -> cable.
         t.kinematics_feedthrough(&pivot, &head);
+        let head_shape = declare_head_shape(t, "head", ShapeSide::Publishes);
         let outputs = declare_outputs(t);
-        Self { params, pivot, head, head_contact_point, outputs }
+        Self { params, pivot, head, head_contact_point, head_shape, outputs }
+    }
+
+    /// Publishes the head's chain on the `head` node (at initialization: it
+    /// does not change while the unit steps).
+    pub fn publish_head_shape(&self, values: &mut Values, head: &HeadGeometry) {
+        self.head_shape.write(values, head);
     }
 }
 
@@ -283,7 +294,7 @@ fn declare_params(t: &mut VariableTable, level: Level) -> ParamPorts {
             "shank bending mode the stress goes through (0: pinned-free first mode; < 0: quasi-static)",
         ),
         stress_mode_damping: rigid(t, "stress_mode_damping", d.stress_mode_damping, "1", "its damping ratio"),
-        geometry: declare_head_geometry(t, &HeadGeometry::default()),
+        geometry: declare_head_parameters(t),
     }
 }
 
@@ -415,6 +426,6 @@ pub fn read_params(p: &ParamPorts, v: &Values) -> HookParams {
         max_substep: o(p.max_substep, d.max_substep),
         stress_mode_frequency: o(p.stress_mode_frequency, d.stress_mode_frequency),
         stress_mode_damping: o(p.stress_mode_damping, d.stress_mode_damping),
-        head: tailhook_interfaces::contact_geometry::read_head_geometry(&p.geometry, v),
+        head: read_head_parameters(&p.geometry, v),
     }
 }

@@ -9,7 +9,8 @@
 //! written to the `*_region` outputs are 1-based indices into
 //! [`HEAD_REGIONS`] (0: no stress yet).
 
-use tailhook_interfaces::contact_geometry::{HEAD_REGIONS, HeadGeometry};
+use crate::head::HEAD_REGIONS;
+use tailhook_interfaces::contact_geometry::HeadGeometry;
 
 /// Stations along the hook with a `von_mises_along[k]` output.
 pub const STRESS_STATIONS: usize = 16;
@@ -46,7 +47,7 @@ mod tests {
 
     #[test]
     fn default_head_regions_in_order_from_the_hook_point() {
-        let g = HeadGeometry::default();
+        let g = crate::head::default_head();
         let names: Vec<&str> =
             [0.01, 0.025, 0.1, 0.2, 0.5, 1.4].iter().map(|d| HEAD_REGIONS[region_at(&g, *d)]).collect();
         assert_eq!(names, ["head", "groove", "groove", "head-shank junction", "shank", "shank"]);

@@ -219,6 +219,7 @@ impl Unit for HookRigid {
     fn initialize(ports: &HookPorts, values: &mut Values, start_time: f64) -> Result<Self, UnitError> {
         let params = read_params(&ports.params, values);
         params.validate()?;
+        ports.publish_head_shape(values, &params.head);
         let law = contact_law(&params);
         law.validate().map_err(|m| UnitError::new(format!("hook-rigid: {m}")))?;
         let mut unit = Self {

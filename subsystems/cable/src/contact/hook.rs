@@ -21,7 +21,7 @@ use super::geometry::segment_segment;
 use crate::rope::Rope;
 use nalgebra::{Matrix3, Unit, Vector3};
 use serde::{Deserialize, Serialize};
-use tailhook_interfaces::contact_geometry::{HEAD_CAPSULE_COUNT, HeadGeometry};
+use tailhook_interfaces::contact_geometry::{Capsule, HEAD_CAPSULE_COUNT, HeadGeometry};
 use tailhook_mechanics::contact::{ContactPoint, PenaltyContact, TangentialState};
 
 /// The hook head's pose for one evaluation.
@@ -96,6 +96,14 @@ struct Record {
     normal: f64,
     /// The cable's speed relative to the head's surface there, m/s.
     relative_speed: f64,
+}
+
+/// A vertical post at the origin, capsules of 20 mm radius up to 1 m: the
+/// head of the bodies without a hook that strike the pendant in tests and
+/// examples (the cable does not care whose head it is, only its shape).
+pub fn upright_post() -> HeadGeometry {
+    let c = |z0: f64, z1: f64| Capsule { a: [0.0, 0.0, z0], b: [0.0, 0.0, z1], radius: 0.02 };
+    HeadGeometry { capsules: [c(0.0, 0.08), c(0.08, 0.16), c(0.16, 0.26), c(0.26, 1.0)] }
 }
 
 impl HookContact {
@@ -276,7 +284,6 @@ impl HookContact {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use tailhook_interfaces::contact_geometry::Capsule;
     use tailhook_mechanics::contact::NormalLaw;
 
     /// A hook contact law (k 1e8 N/m, xi 0.1, mu 0.2: the default before

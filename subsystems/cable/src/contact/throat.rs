@@ -646,12 +646,21 @@ impl Throat {
 mod tests {
     use super::*;
 
-    /// In the corner of the default head's lip and groove, a pull towards
-    /// the hook point settles the cable's centre touching both; a pull
-    /// along the lip towards its end slides it off (escaped).
+    /// A head with a lip reaching 120 mm forward of the hook point and a
+    /// groove behind it along the shank (the shape of the hook's default).
+    fn lipped() -> HeadGeometry {
+        use tailhook_interfaces::contact_geometry::Capsule;
+        let shank = |x0: f64, x1: f64, radius: f64| Capsule { a: [x0, 0.0, 0.0], b: [x1, 0.0, 0.0], radius };
+        let lip = Capsule { a: [0.0; 3], b: [0.02, 0.0, -0.12], radius: 0.025 };
+        HeadGeometry { capsules: [lip, shank(0.03, 0.12, 0.02), shank(0.12, 0.26, 0.04), shank(0.26, 1.0, 0.045)] }
+    }
+
+    /// In the corner of the lip and the groove, a pull towards the hook
+    /// point settles the cable's centre touching both; a pull along the lip
+    /// towards its end slides it off (escaped).
     #[test]
     fn the_pull_settles_the_cable_in_the_corner_or_slides_it_off_the_lip() {
-        let g = HeadGeometry::default();
+        let g = lipped();
         let r = 0.0175;
         let start = Vector3::new(0.06, 0.0, -0.045);
         let corner = slide(&g, r, start, Vector3::new(-1.0, 0.0, 0.3), 0.05);
@@ -665,12 +674,9 @@ mod tests {
 mod slip_tests {
     use super::*;
     use nalgebra::Matrix3;
-    use tailhook_interfaces::contact_geometry::Capsule;
 
-    /// A vertical post at the origin (the point-mass arrest's head).
     fn post() -> HeadGeometry {
-        let c = |z0: f64, z1: f64| Capsule { a: [0.0, 0.0, z0], b: [0.0, 0.0, z1], radius: 0.02 };
-        HeadGeometry { capsules: [c(0.0, 0.08), c(0.08, 0.16), c(0.16, 0.26), c(0.26, 1.0)] }
+        crate::contact::hook::upright_post()
     }
 
     /// A V of 0.05 m elements from (-2, -1) over the post's +x side at

@@ -8,12 +8,12 @@
 //! and node 0's frame is the joint part's, which the joints drive.
 
 use super::params::FeParams;
+use crate::head::HEAD_REGIONS;
 use crate::kinematics::HookFrame;
 use crate::params::HookParams;
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 use tailhook_interfaces::UnitError;
-use tailhook_interfaces::contact_geometry::HEAD_REGIONS;
 use tailhook_mechanics::beam::{Beam, lumped_masses};
 use tailhook_mechanics::{NodalMass, NodeState, Section};
 

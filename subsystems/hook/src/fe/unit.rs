@@ -491,6 +491,7 @@ impl Unit for HookFe {
     fn initialize(ports: &HookFePorts, values: &mut Values, start_time: f64) -> Result<Self, UnitError> {
         let mut params = read_params(&ports.common.params, values);
         params.validate_mechanism()?;
+        ports.common.publish_head_shape(values, &params.head);
         let fe = ports.fe.read(values);
         fe.validate()?;
         let d = read_drive(&ports.common, start_time, |r| values.real(r), |_| 0.0);

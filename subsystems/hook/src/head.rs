@@ -1,0 +1,116 @@
+//! The hook head's contact shape: the hook's own parameters
+//! (`head_capsule[k].a[i]`, `.b[i]`, `.radius`), its default, and the
+//! regions the capsules name. The hook publishes the chain on its `head`
+//! node ([`tailhook_interfaces::contact_geometry`], the contract), so the
+//! cable's contact uses exactly this shape: `--set hook.head_capsule[1].b[3]=...`
+//! moves the hook's stress regions and the cable's contact together.
+
+use tailhook_interfaces::contact_geometry::{Capsule, HEAD_CAPSULE_COUNT, HeadGeometry};
+use tailhook_interfaces::{RealRef, Values, VariableTable};
+
+/// Hook regions, one per capsule, from the hook point towards the pivot.
+pub const HEAD_REGIONS: [&str; HEAD_CAPSULE_COUNT] = ["head", "groove", "head-shank junction", "shank"];
+
+/// An X-47B-class hook point [E, engineering estimate]: the head, a 25 mm
+/// radius lip from the hook point reaching 120 mm forward (head frame -z, the
+/// side that meets the pendant; 3.4 pendant diameters), nearly square to the
+/// shank (20 mm towards the pivot: a lip leaning 60 mm back let the engaged
+/// pendant go in the engagement scenario); the groove (throat) behind it
+/// along the shank line, 20 mm radius, where a 17.5 mm radius pendant sits,
+/// held by the lip; then the 40 mm radius head-shank junction and the 45 mm
+/// radius shank tube. The lip's reach is listed in docs/calibration.md: the
+/// catch turns on 20 mm of its shape, which the seed does not give.
+///
+/// Why the lip: a straight chain lets an engaged pendant slide along the
+/// shank and off past the hook point, because the arresting pull has a
+/// component towards the point whenever the shank trails.
+pub fn default_head() -> HeadGeometry {
+    let cap = |a: [f64; 3], b: [f64; 3], radius: f64| Capsule { a, b, radius };
+    HeadGeometry {
+        capsules: [
+            cap([0.0, 0.0, 0.0], [0.02, 0.0, -0.12], 0.025),
+            cap([0.03, 0.0, 0.0], [0.12, 0.0, 0.0], 0.02),
+            cap([0.12, 0.0, 0.0], [0.26, 0.0, 0.0], 0.04),
+            cap([0.26, 0.0, 0.0], [1.0, 0.0, 0.0], 0.045),
+        ],
+    }
+}
+
+/// The parameter name of capsule k (1-based), for messages.
+pub fn capsule_name(k: usize) -> String {
+    format!("head_capsule[{k}] ({})", HEAD_REGIONS[k - 1])
+}
+
+/// Parameter handles of the head's capsule chain.
+#[derive(Debug, Clone, Copy)]
+pub struct HeadParamRefs {
+    a: [[RealRef; 3]; HEAD_CAPSULE_COUNT],
+    b: [[RealRef; 3]; HEAD_CAPSULE_COUNT],
+    radius: [RealRef; HEAD_CAPSULE_COUNT],
+}
+
+/// Declares `head_capsule[k].a[i]`, `head_capsule[k].b[i]` and
+/// `head_capsule[k].radius` (k = 1..4, i = 1..3), defaults [`default_head`].
+pub fn declare_head_parameters(t: &mut VariableTable) -> HeadParamRefs {
+    let d = default_head();
+    let axes = ["x", "y", "z"];
+    let end = |t: &mut VariableTable, k: usize, which: &str, x: [f64; 3]| {
+        [0, 1, 2].map(|i| {
+            t.parameter(
+                &format!("head_capsule[{}].{which}[{}]", k + 1, i + 1),
+                x[i],
+                "m",
+                &format!("hook head capsule {} ({}) end {which}, head frame {}", k + 1, HEAD_REGIONS[k], axes[i]),
+            )
+        })
+    };
+    let c = &d.capsules;
+    HeadParamRefs {
+        a: std::array::from_fn(|k| end(t, k, "a", c[k].a)),
+        b: std::array::from_fn(|k| end(t, k, "b", c[k].b)),
+        radius: std::array::from_fn(|k| {
+            t.parameter(
+                &format!("head_capsule[{}].radius", k + 1),
+                c[k].radius,
+                "m",
+                &format!("hook head capsule {} ({}) radius", k + 1, HEAD_REGIONS[k]),
+            )
+        }),
+    }
+}
+
+/// Reads the chain back from the hook's parameter values.
+pub fn read_head_parameters(r: &HeadParamRefs, v: &Values) -> HeadGeometry {
+    HeadGeometry {
+        capsules: std::array::from_fn(|k| Capsule {
+            a: v.vec3(&r.a[k]),
+            b: v.vec3(&r.b[k]),
+            radius: v.real(r.radius[k]),
+        }),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn declared_names_read_back_the_values_set() {
+        let mut t = VariableTable::new();
+        let refs = declare_head_parameters(&mut t);
+        let mut v = t.start_values();
+        assert_eq!(read_head_parameters(&refs, &v), default_head());
+        let radius = t.variables().iter().find(|s| s.name == "head_capsule[2].radius").expect("declared");
+        assert_eq!(radius.unit.as_deref(), Some("m"));
+        v.set_real(refs.radius[1], 0.05);
+        assert_eq!(read_head_parameters(&refs, &v).capsules[1].radius, 0.05);
+    }
+
+    #[test]
+    fn a_zero_radius_is_refused_with_the_capsule_named() {
+        let mut g = default_head();
+        g.capsules[1].radius = 0.0;
+        let e = g.validate_named(capsule_name).expect_err("zero radius");
+        assert!(e.contains("head_capsule[2] (groove)"), "{e}");
+    }
+}
