@@ -96,17 +96,8 @@ fn driver_receives_the_spring_load_it_pulls_against() {
     }
 }
 
-/// Regression: joining two nodes of the same name (hook-rigid's `head` and
-/// the cable's `head`) took the cable's extra output `head.contact_point`
-/// for the hook's own (the side was told by the variable's name), so the
-/// contact point was never wired. Both extra components now go output to
-/// input: the cable's contact point to the hook, the hook's effective mass
-/// to the cable.
-#[test]
-fn same_named_nodes_wire_their_extra_components_both_ways() {
-    tailhook_tests::ensure_plugins();
-    let d = tempfile::tempdir().unwrap();
-    let text = r#"
+/// A hook on a driven pivot, its head joined to a pendant.
+const HOOK_ON_A_DRIVER_AND_A_CABLE: &str = r#"
 [master]
 algorithm = "gauss-seidel"
 macro_step = 1e-4
@@ -131,7 +122,18 @@ b = "hook.pivot"
 a = "hook.head"
 b = "cable.head"
 "#;
-    let file = tailhook_tests::write_scenario(d.path(), "s.toml", text);
+
+/// Regression: joining two nodes of the same name (hook-rigid's `head` and
+/// the cable's `head`) took the cable's extra output `head.contact_point`
+/// for the hook's own (the side was told by the variable's name), so the
+/// contact point was never wired. Both extra components now go output to
+/// input: the cable's contact point to the hook, the hook's effective mass
+/// to the cable.
+#[test]
+fn same_named_nodes_wire_their_extra_components_both_ways() {
+    tailhook_tests::ensure_plugins();
+    let d = tempfile::tempdir().unwrap();
+    let file = tailhook_tests::write_scenario(d.path(), "s.toml", HOOK_ON_A_DRIVER_AND_A_CABLE);
     let scenario = tailhook_master::scenario::load(&file).unwrap();
     let sys = tailhook_master::check(&scenario, &[]).unwrap_or_else(|e| panic!("{e}"));
     let names: Vec<(String, String)> = sys
@@ -164,32 +166,7 @@ b = "cable.head"
 fn a_head_capsule_set_on_the_hook_reaches_the_cable_s_contact() {
     tailhook_tests::ensure_plugins();
     let d = tempfile::tempdir().unwrap();
-    let text = r#"
-[master]
-algorithm = "gauss-seidel"
-macro_step = 1e-4
-stop_time = 1e-3
-
-[units.driver]
-plugin = "kinematic-driver"
-parameters = { "r0[3]" = 1.4 }
-
-[units.hook]
-plugin = "hook-rigid"
-
-[units.cable]
-plugin = "cable-string"
-inputs = { "tire_nlg.*" = 0.0, "tire_mlg_left.*" = 0.0, "tire_mlg_right.*" = 0.0 }
-
-[[joins]]
-a = "driver.drive"
-b = "hook.pivot"
-
-[[joins]]
-a = "hook.head"
-b = "cable.head"
-"#;
-    let file = tailhook_tests::write_scenario(d.path(), "s.toml", text);
+    let file = tailhook_tests::write_scenario(d.path(), "s.toml", HOOK_ON_A_DRIVER_AND_A_CABLE);
     let scenario = tailhook_master::scenario::load(&file).unwrap();
     let lip = tailhook_master::system::Override::parse("hook.head_capsule[1].b[3]=-0.15").unwrap();
     let mut sys = tailhook_master::check(&scenario, &[lip]).unwrap_or_else(|e| panic!("{e}"));

@@ -216,6 +216,14 @@ fn fixture_scenario(dir: &Path, flags: &[&str], extra: &str) -> std::path::PathB
     tailhook_tests::write_scenario(dir, "scenario.toml", &text)
 }
 
+/// `tailhook run SCENARIO --out OUT` with its temporary folder in `tmp`.
+fn run_with_tmpdir(scenario: &Path, out: &Path, tmp: &Path) -> Command {
+    ensure_plugins();
+    let mut c = Command::new(tailhook_binary());
+    c.args(["--quiet", "run"]).arg(scenario).arg("--out").arg(out).env("TMPDIR", tmp).stderr(Stdio::null());
+    c
+}
+
 fn unpacked_folders(tmp: &Path) -> Vec<String> {
     std::fs::read_dir(tmp)
         .unwrap()
@@ -235,16 +243,7 @@ fn a_second_sigint_removes_the_unpacked_fmu_folder() {
     std::fs::create_dir(&tmp).unwrap();
     let scenario = fixture_scenario(d.path(), &["-DFAIL_AT=0.3", "-DFAIL_MODE=4"], "");
     let out = d.path().join("run");
-    ensure_plugins();
-    let mut child = Command::new(tailhook_binary())
-        .args(["--quiet", "run"])
-        .arg(&scenario)
-        .arg("--out")
-        .arg(&out)
-        .env("TMPDIR", &tmp)
-        .stderr(Stdio::null())
-        .spawn()
-        .unwrap();
+    let mut child = run_with_tmpdir(&scenario, &out, &tmp).spawn().unwrap();
     let start = Instant::now();
     while unpacked_folders(&tmp).is_empty() || summary(&out.join("summary.json")).is_none() {
         assert!(start.elapsed() < Duration::from_secs(60), "the run never started");
@@ -273,17 +272,7 @@ fn ctrl_c_at_the_terminal_interrupts_a_run_with_isolated_units() {
     std::fs::create_dir(&tmp).unwrap();
     let scenario = fixture_scenario(d.path(), &[], "isolation = \"process\"");
     let out = d.path().join("run");
-    ensure_plugins();
-    let mut child = Command::new(tailhook_binary())
-        .args(["--quiet", "run"])
-        .arg(&scenario)
-        .arg("--out")
-        .arg(&out)
-        .env("TMPDIR", &tmp)
-        .stderr(Stdio::null())
-        .process_group(0)
-        .spawn()
-        .unwrap();
+    let mut child = run_with_tmpdir(&scenario, &out, &tmp).process_group(0).spawn().unwrap();
     wait_for_progress(&out, 2_000);
     // SAFETY: kill(2) on the process group of our own child (its pid).
     let sent = unsafe { libc::kill(-(child.id() as libc::pid_t), libc::SIGINT) };
