@@ -70,20 +70,38 @@ fn summary(out: &Path) -> serde_json::Value {
     serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap()
 }
 
-#[test]
-fn a_unit_that_segfaults_in_process_loses_at_most_a_second_of_recording() {
+/// The fixture misbehaving in `mode` at 3 s, loaded into the master: the
+/// master ends with it (`ended` checks how), and the recording is readable
+/// to within the loss bound of the crash.
+fn in_process_crash(mode: u8, ended: impl Fn(std::process::ExitStatus) -> bool) {
     let d = tempfile::tempdir().unwrap();
-    let scenario = setup(d.path(), &["-DFAIL_AT=3.0".into(), "-DFAIL_MODE=2".into()], "");
+    let scenario = setup(d.path(), &["-DFAIL_AT=3.0".into(), format!("-DFAIL_MODE={mode}")], "");
     let out = d.path().join("out");
     let status = tailhook(&scenario, &out).status().unwrap();
-    use std::os::unix::process::ExitStatusExt;
-    assert_eq!(status.signal(), Some(libc::SIGSEGV), "the master dies with its unit: {status}");
+    assert!(ended(status), "the master ends with its unit: {status}");
     let (n, last) = recovered_until(&out.join("recording.mcap"));
     assert!(n > 0, "no message recovered");
     // Simulated time runs at most at wall-time speed, so one second of wall
     // time holds at most one simulated second.
     assert!(last >= 3.0 - LOSS_BOUND_S, "recovered up to {last} s of a run that crashed at 3 s");
     assert_eq!(summary(&out)["status"], "running", "the summary says the run never finished");
+}
+
+#[test]
+fn a_unit_that_segfaults_in_process_loses_at_most_a_second_of_recording() {
+    use std::os::unix::process::ExitStatusExt;
+    in_process_crash(2, |s| s.signal() == Some(libc::SIGSEGV));
+}
+
+#[test]
+fn a_unit_that_aborts_in_process_loses_at_most_a_second_of_recording() {
+    use std::os::unix::process::ExitStatusExt;
+    in_process_crash(1, |s| s.signal() == Some(libc::SIGABRT));
+}
+
+#[test]
+fn a_unit_that_calls_exit_in_process_loses_at_most_a_second_of_recording() {
+    in_process_crash(3, |s| s.code() == Some(3));
 }
 
 #[test]
