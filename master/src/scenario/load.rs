@@ -1,7 +1,7 @@
 //! Reading a scenario file: TOML syntax, schema (unknown keys refused, types
 //! checked), then the values themselves (positive step, ordered times, ...).
 
-use super::{Clock, Scenario, ScenarioSpec};
+use super::{Clock, Scenario, ScenarioSpec, merge};
 use std::fmt;
 use std::path::{Path, PathBuf};
 
@@ -56,7 +56,8 @@ pub fn load(path: &Path) -> Result<Scenario, ScenarioError> {
 ///
 /// A top-level `base = "other.toml"` (relative to `base_dir`) makes this file
 /// a variant of another: tables merge key by key, this file's values win, and
-/// arrays (joins, connections, metrics) are replaced as a whole.
+/// lists of entries (joins, connections, metrics, ...) compose by name, with
+/// `[remove]` to drop an inherited one ([`super::merge`]).
 pub fn parse(text: &str, file: &Path, base_dir: &Path) -> Result<Scenario, ScenarioError> {
     let syntax = |text: &str, file: &Path, e: toml::de::Error| ScenarioError {
         file: file.into(),
@@ -65,6 +66,9 @@ pub fn parse(text: &str, file: &Path, base_dir: &Path) -> Result<Scenario, Scena
         message: format!("TOML syntax error: {}", e.message().trim()),
     };
     let table: toml::Table = toml::from_str(text).map_err(|e| syntax(text, file, e))?;
+    if !table.contains_key("base") {
+        merge::check_no_removals_without_base(&table, file)?;
+    }
     let spec: ScenarioSpec = if table.contains_key("base") {
         let merged = with_bases(table, file, base_dir, 0)?;
         serde_path_to_error::deserialize(toml::Value::Table(merged)).map_err(|e| {
@@ -173,7 +177,10 @@ pub fn load_with(path: &Path, edits: &[Edit]) -> Result<Scenario, ScenarioError>
 
 /// Resolves `base` chains (at most 8 deep) into one merged table.
 fn with_bases(mut table: toml::Table, file: &Path, dir: &Path, depth: usize) -> Result<toml::Table, ScenarioError> {
-    let Some(base) = table.remove("base") else { return Ok(table) };
+    let Some(base) = table.remove("base") else {
+        merge::check_no_removals_without_base(&table, file)?;
+        return Ok(table);
+    };
     let toml::Value::String(base) = base else {
         return Err(ScenarioError::at(file, "base", "expected the path of the base scenario as a string"));
     };
@@ -193,7 +200,7 @@ fn with_bases(mut table: toml::Table, file: &Path, dir: &Path, depth: usize) -> 
     let parent_dir = path.parent().unwrap_or(dir);
     let mut parent = with_bases(parent, &path, parent_dir, depth + 1)?;
     anchor_paths(&mut parent, parent_dir);
-    Ok(merge(parent, table))
+    merge::merge_variant(parent, table, file)
 }
 
 /// Makes the relative paths a base file names (plugin paths, `*_file`
@@ -224,24 +231,6 @@ fn anchor_paths(table: &mut toml::Table, dir: &Path) {
             }
         }
     }
-}
-
-/// Merges `over` into `base` in place, so keys keep the base's order (the
-/// order of `[units]` is the scenario's declaration order).
-fn merge(mut base: toml::Table, over: toml::Table) -> toml::Table {
-    for (k, v) in over {
-        match (base.get_mut(&k), v) {
-            (Some(toml::Value::Table(b)), toml::Value::Table(o)) => {
-                let merged = merge(std::mem::take(b), o);
-                *b = merged;
-            }
-            (Some(slot), v) => *slot = v,
-            (None, v) => {
-                base.insert(k, v);
-            }
-        }
-    }
-    base
 }
 
 fn check_master(spec: &ScenarioSpec, file: &Path) -> Result<Clock, ScenarioError> {

@@ -27,6 +27,7 @@
 
 mod clock;
 mod load;
+mod merge;
 
 pub use clock::{Clock, TICKS_PER_SECOND};
 pub use load::{Edit, ScenarioError, key_path, load, load_with, parse};
