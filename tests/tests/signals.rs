@@ -5,6 +5,8 @@
 //! handler the engagement run interrupted at 2 s kept no summary and an
 //! MCAP without its footer, messages only to 1.12 s.
 
+use nix::sys::signal::{Signal, kill, killpg};
+use nix::unistd::Pid;
 use std::path::Path;
 use std::process::{Child, Command, Stdio};
 use std::time::{Duration, Instant};
@@ -31,13 +33,11 @@ fn wait_for_progress(out: &Path, bytes: u64) {
 
 fn send(child: &Child, signal: &str) {
     let number = match signal {
-        "INT" => libc::SIGINT,
-        "TERM" => libc::SIGTERM,
+        "INT" => Signal::SIGINT,
+        "TERM" => Signal::SIGTERM,
         other => panic!("no signal {other} here"),
     };
-    // SAFETY: kill(2) on our own child's pid, which it has not reaped yet.
-    let sent = unsafe { libc::kill(child.id() as libc::pid_t, number) };
-    assert_eq!(sent, 0, "kill -{signal} failed");
+    kill(Pid::from_raw(child.id() as i32), number).unwrap_or_else(|e| panic!("kill -{signal} failed: {e}"));
 }
 
 fn spawn(args: &[&str]) -> Child {
@@ -274,9 +274,8 @@ fn ctrl_c_at_the_terminal_interrupts_a_run_with_isolated_units() {
     let out = d.path().join("run");
     let mut child = run_with_tmpdir(&scenario, &out, &tmp).process_group(0).spawn().unwrap();
     wait_for_progress(&out, 2_000);
-    // SAFETY: kill(2) on the process group of our own child (its pid).
-    let sent = unsafe { libc::kill(-(child.id() as libc::pid_t), libc::SIGINT) };
-    assert_eq!(sent, 0);
+    // The process group of our own child (its pid).
+    killpg(Pid::from_raw(child.id() as i32), Signal::SIGINT).unwrap();
     let status = child.wait().unwrap();
     assert_eq!(status.code(), Some(130));
     let s = summary(&out.join("summary.json")).unwrap();

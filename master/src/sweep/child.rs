@@ -52,10 +52,11 @@ fn signal_of(status: std::process::ExitStatus) -> End {
     }
 }
 
+/// Sends `signal` to a child not yet reaped (so its pid is still its own);
+/// a child that has just exited makes this a no-op.
 fn send(child: &Child, signal: i32) {
-    // SAFETY: kill(2) on a child we have not reaped yet.
-    unsafe {
-        libc::kill(child.id() as libc::pid_t, signal);
+    if let Ok(signal) = nix::sys::signal::Signal::try_from(signal) {
+        let _ = nix::sys::signal::kill(nix::unistd::Pid::from_raw(child.id() as i32), signal);
     }
 }
 
