@@ -27,8 +27,9 @@ fn list(m: &serde_json::Map<String, Value>, key: &str) -> Vec<f64> {
 /// 4.0, 5.0 m/s; each run has several rebounds, decaying, with a first
 /// span shorter than a free flight to the same apex (60 m/s times
 /// 2 sqrt(2 h / g)): the hold-down damper pushes the hook down on top of
-/// gravity, which is what it is for; the damper works, the stress
-/// is positive and its region is named. Between the levels the first
+/// gravity, which is what it is for; the damper's and the stress's peaks
+/// rise with the sink (the damper's no faster than the sink's square) and
+/// the stress's region is named. Between the levels the first
 /// rebound differs by their mass properties and the tip's local impact (the
 /// FE hook is 15 % heavier and its hook-point node meets the deck with its
 /// own 1.3 kg): measured 25-30 % higher for hook-fe, bound 50 %.
@@ -45,6 +46,7 @@ fn rebound_rises_with_sink_speed_for_both_levels() {
     for level in ["", "fe_"] {
         let mut heights = Vec::new();
         let mut peaks = Vec::new();
+        let mut dampers = Vec::new();
         for sink in ["3.6", "4.0", "5.0"] {
             let m = run(&format!("hook_rebound_{level}sink_{sink}"));
             let h = list(&m, "rebound_heights_m");
@@ -58,14 +60,26 @@ fn rebound_rises_with_sink_speed_for_both_levels() {
                 "{level}{sink}: first span {} m vs {free_fall} m",
                 spans[0]
             );
-            assert!(m["max_damper_force_n"].as_f64().unwrap() > 1e3);
-            assert!(m["max_von_mises_pa"].as_f64().unwrap() > 1e6);
+            dampers.push(m["max_damper_force_n"].as_f64().unwrap());
             peaks.push(m["max_von_mises_pa"].as_f64().unwrap());
             let region = m["max_stress_region"].as_str().unwrap();
             assert!(["head", "groove", "head-shank junction", "shank"].contains(&region), "{region}");
             heights.push(h[0]);
         }
         assert!(heights[0] < heights[1] && heights[1] < heights[2], "{level}: {heights:?}");
+        println!("{level}: damper peaks {dampers:?} N, stress peaks {peaks:?} Pa");
+        // The hold-down damper's peak is its orifice's c xdot^2 at the
+        // rebound's swing rate, which a faster sink raises at most in
+        // proportion (the restitution is the same), so the peak rises with
+        // the sink but no faster than its square. Measured ratios against
+        // 3.6 m/s: 1.19 / 1.73 (rigid), 1.17 / 1.64 (FE) where the square
+        // gives 1.23 / 1.93 (bound: 2 % over the square).
+        for (sink, damper) in [(4.0, dampers[1]), (5.0, dampers[2])] {
+            let ratio = damper / dampers[0];
+            let square = (sink / 3.6f64).powi(2);
+            assert!(ratio > 1.0 && ratio < 1.02 * square, "{level}{sink}: damper peak ratio {ratio} vs {square}");
+        }
+        assert!(peaks[0] < peaks[1] && peaks[1] < peaks[2], "{level}: stress peaks {peaks:?}");
         first.push(heights);
         stress.push(peaks);
     }

@@ -259,12 +259,20 @@ fn single_gear_drop_matches_an_independent_integration() {
     let s = m["max_stroke_m"].as_f64().unwrap();
     let f = m["max_strut_force_n"].as_f64().unwrap();
     let ft = m["max_tire_load_n"].as_f64().unwrap();
+    let rel = |a: f64, b: f64| (a - b) / b;
     eprintln!(
-        "co-simulation: stroke {s:.5} m, strut {f:.1} N, tire {ft:.1} N; reference {s_ref:.5} m, {f_ref:.1} N, {ft_ref:.1} N"
+        "co-simulation: stroke {s:.6} m, strut {f:.1} N, tire {ft:.1} N; reference {s_ref:.6} m, {f_ref:.1} N, \
+         {ft_ref:.1} N; errors {:.2e} / {:.2e} / {:.2e}",
+        rel(s, s_ref),
+        rel(f, f_ref),
+        rel(ft, ft_ref)
     );
-    assert!((s - s_ref).abs() <= 0.01 * s_ref, "peak stroke {s} vs {s_ref}");
-    assert!((f - f_ref).abs() <= 0.01 * f_ref, "peak strut force {f} vs {f_ref}");
-    assert!((ft - ft_ref).abs() <= 0.01 * ft_ref, "peak tire load {ft} vs {ft_ref}");
+    // Measured (README): 4.8e-7 / 4.2e-6 / 4.2e-6, what the 0.05 ms macro
+    // step's force exchange leaves against the reference's 0.2 us RK4.
+    // Bounds about 10x those.
+    assert!(rel(s, s_ref).abs() <= 5e-6, "peak stroke {s} vs {s_ref}");
+    assert!(rel(f, f_ref).abs() <= 4e-5, "peak strut force {f} vs {f_ref}");
+    assert!(rel(ft, ft_ref).abs() <= 4e-5, "peak tire load {ft} vs {ft_ref}");
 }
 
 fn landing(roll_deg: u32) -> serde_json::Value {
@@ -369,6 +377,7 @@ fn energy_ledger_of_a_landing_closes() {
          dissipated {dissipated:.1} J, stored {stored:.1} J, residual {residual:.2} J, audit {coupling:.2} J"
     );
     assert!(dissipated > 0.0);
-    // 1 % of what the gear dissipated, the issue's bound.
-    assert!(residual.abs() <= 0.01 * dissipated, "ledger residual {residual} J of {dissipated} J dissipated");
+    // Measured 8.8e-4 of what the gear dissipated (188.6 J of 214.3 kJ);
+    // bound 0.5 % (5.7x; the issue asked for 1 %).
+    assert!(residual.abs() <= 0.005 * dissipated, "ledger residual {residual} J of {dissipated} J dissipated");
 }

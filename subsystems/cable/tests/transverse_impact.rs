@@ -87,7 +87,9 @@ fn strain_tension_and_kink_speed_match_the_closed_form_at_30_and_60_m_per_s() {
             100.0 * rel(tension, EA * eps),
             100.0 * rel(speed, u)
         );
-        // 3 % as issue 6 asks.
-        assert!(rel(strain, eps) < 0.03 && rel(tension, EA * eps) < 0.03 && rel(speed, u) < 0.03);
+        // Measured at most 1.6e-4 (the strain at 30 m/s; issue 6 asked
+        // for 3 %); bound 1.5e-3, about 10x.
+        const BOUND: f64 = 1.5e-3;
+        assert!(rel(strain, eps) < BOUND && rel(tension, EA * eps) < BOUND && rel(speed, u) < BOUND);
     }
 }

@@ -24,10 +24,11 @@ const BETA1: f64 = 1.875_104_068_711_961;
 /// (mass damping 2 omega_1, critical for the first mode, at the stable step
 /// until the nodes are still). Closed forms: tip deflections P L^3 / (3 E I)
 /// in each plane, root stress at the corner |P_z| L c_z / I_y + |P_y| L c_y /
-/// I_z. Tolerance 1 % (asked); what remains is expected far smaller: the
-/// Hermite element is exact for end loads, the CR geometric nonlinearity is
-/// of order (deflection / L)^2 ~ 1e-5 at this load, and the relaxation is
-/// stopped with velocity and residual tolerances that leave below 1e-5.
+/// I_z. The Hermite element is exact for end loads, the CR geometric
+/// nonlinearity is of order (deflection / L)^2 ~ 1e-5 at this load, and the
+/// relaxation is stopped with velocity and residual tolerances that leave
+/// below 1e-5. Measured: tip -4.7e-6 (z), -2.3e-6 (y), root stress -1.9e-6;
+/// bounds 4e-5 and 1.5e-5 (8x the measured error).
 #[test]
 fn tip_load_deflection_and_root_stress() {
     let s = section();
@@ -46,13 +47,13 @@ fn tip_load_deflection_and_root_stress() {
     let u = nodes[tip].position - Vector3::new(LENGTH, 0.0, 0.0);
     let ez = (u.z - delta_z) / delta_z;
     let ey = (u.y - delta_y) / delta_y;
-    assert!(ez.abs() < 0.01 && ey.abs() < 0.01, "tip ({}, {}) vs ({delta_y}, {delta_z})", u.y, u.z);
+    assert!(ez.abs() < 4e-5 && ey.abs() < 4e-5, "tip ({}, {}) vs ({delta_y}, {delta_z})", u.y, u.z);
 
     let root = beams[0].response(&nodes).unwrap();
     let peak = root.peak_stress(&s);
     let sigma = p.z.abs() * LENGTH * s.cz / s.iy + p.y.abs() * LENGTH * s.cy / s.iz;
     let es = (peak.von_mises - sigma) / sigma;
-    assert!(es.abs() < 0.01 && peak.end == 0, "root stress {} vs {sigma}", peak.von_mises);
+    assert!(es.abs() < 1.5e-5 && peak.end == 0, "root stress {} vs {sigma}", peak.von_mises);
     // Tension where the moments put it: top (+z, the load pulls the tip
     // down) and the -y side (the load pushes the tip to +y).
     assert!(peak.fibre[1] > 0.0 && peak.fibre[0] < 0.0 && peak.normal > 0.0, "{peak:?}");
