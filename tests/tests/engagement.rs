@@ -107,7 +107,7 @@ fn transverse_impact_force(v: f64, ea: f64, m: f64, t0: f64) -> f64 {
     2.0 * ea * e * (v / u).atan().sin()
 }
 
-/// The engagement force (README: the mean hook-cable force from first
+/// The engagement force (docs/results.md: the mean hook-cable force from first
 /// contact until the tension wave returns from the deck sheaves, 11.9 ms)
 /// against the transverse-impact closed form for the pendant's EA 40 MN,
 /// 4.4 kg/m, 7 kN pretension (the default) at the head's mean forward speed over that
@@ -362,7 +362,7 @@ fn first_impact_is_converged_in_coupling_and_mesh() {
 /// the cable took the head's first backward velocity for the stop, and the
 /// FE head, vibrating against the pendant, froze the runout at 87 m, 2.0 s
 /// into the arrest. The exchange's energy is not converged in the step (at
-/// 0.05 ms the ledger closes to 2.1 %; README), so the ledger is checked at
+/// 0.05 ms the ledger closes to 2.1 %; docs/results.md), so the ledger is checked at
 /// the shipped step only.
 #[test]
 fn hook_fe_arrests_the_aircraft() {
@@ -489,7 +489,7 @@ fn hook_fe_runs_with_held_inputs() {
 /// order >= 1 for linear extrapolation; measured 209 / 85 / 7.4 J). The
 /// net sum over the joins is no measure: with the pendant held taut the
 /// hook-cable join's +119 J and the pivot's -88 J cancelled to 32 J at 0.2
-/// ms (then 85 and 7.4 J). hook-fe's does not fall yet (README: it grows
+/// ms (then 85 and 7.4 J). hook-fe's does not fall yet (docs/results.md: it grows
 /// below 0.1 ms, where only the iterative master converges it).
 #[test]
 fn coupling_error_falls_with_the_macro_step() {

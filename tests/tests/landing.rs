@@ -267,7 +267,7 @@ fn single_gear_drop_matches_an_independent_integration() {
         rel(f, f_ref),
         rel(ft, ft_ref)
     );
-    // Measured (README): 4.8e-7 / 4.2e-6 / 4.2e-6, what the 0.05 ms macro
+    // Measured (docs/results.md): 4.8e-7 / 4.2e-6 / 4.2e-6, what the 0.05 ms macro
     // step's force exchange leaves against the reference's 0.2 us RK4.
     // Bounds about 10x those.
     assert!(rel(s, s_ref).abs() <= 5e-6, "peak stroke {s} vs {s_ref}");

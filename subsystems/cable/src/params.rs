@@ -121,7 +121,7 @@ pub struct CableParams {
     /// (the default): no sliding contact, the penalty contact throughout.
     /// 20 [E] is the value to use: the cable's centre cannot cross the lip
     /// faster than the hook moves across the cable (1-9 m/s after the
-    /// impact). Off by default by measurement (README, "The engaged hook"):
+    /// impact). Off by default by measurement (docs/results.md, "The engaged hook"):
     /// with hook-rigid it gives the penalty contact's arrest, but with
     /// hook-fe the cable's books open by 2.9 %.
     pub throat_slide_speed: f64,
