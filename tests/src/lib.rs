@@ -11,13 +11,54 @@ pub fn workspace_root() -> PathBuf {
 }
 
 /// Builds every plugin (and the `tailhook` binary) in this test binary's
-/// profile, once per process, so a fresh `cargo test` needs no manual step.
+/// profile, so a fresh `cargo test` needs no manual step: once per `cargo
+/// test` run, not once per test binary (each no-op `cargo build` costs
+/// about a second, times some 45 binaries). The binaries of one run share
+/// their parent, the cargo process; a stamp named after it (pid and start
+/// time, so a recycled pid is not taken for it) says the build is done.
+/// (Two binaries run at once may both build; cargo's own lock on the
+/// target folder serializes them, and the second finds nothing to do.)
 pub fn ensure_plugins() {
     static BUILT: OnceLock<()> = OnceLock::new();
     BUILT.get_or_init(|| {
+        let dir = profile_dir();
+        let stamp = run_stamp().map(|id| dir.join(format!(".plugins-built-{id}")));
+        if stamp.as_ref().is_some_and(|s| s.exists()) {
+            return;
+        }
         tailhook_master::plugins::build_plugins_from_source(&workspace_root())
             .expect("building the unit plugins with cargo failed");
+        if let Some(stamp) = stamp {
+            remove_old_stamps(&dir);
+            let _ = std::fs::write(stamp, b"");
+        }
     });
+}
+
+/// The parent cargo process's pid and start time (clock ticks since boot,
+/// field 22 of /proc/PID/stat). None when the parent is not cargo (a test
+/// binary run by hand, whose shell outlives edits to the sources) or /proc
+/// is not there: then every binary builds, as before.
+fn run_stamp() -> Option<String> {
+    let parent = std::os::unix::process::parent_id();
+    let stat = std::fs::read_to_string(format!("/proc/{parent}/stat")).ok()?;
+    // The command name (field 2) is in parentheses and may hold spaces.
+    let (open, close) = (stat.find('(')?, stat.rfind(')')?);
+    if &stat[open + 1..close] != "cargo" {
+        return None;
+    }
+    let after_name = &stat[close + 1..];
+    let start = after_name.split_whitespace().nth(19)?;
+    Some(format!("{parent}-{start}"))
+}
+
+fn remove_old_stamps(dir: &Path) {
+    let Ok(entries) = std::fs::read_dir(dir) else { return };
+    for e in entries.flatten() {
+        if e.file_name().to_string_lossy().starts_with(".plugins-built-") {
+            let _ = std::fs::remove_file(e.path());
+        }
+    }
 }
 
 /// The folder cargo puts this profile's plugins and binaries in.

@@ -17,7 +17,7 @@ fn v_low0(area: f64, stage: f64) -> f64 {
     stage * area / (1.0 - (P_L0 / P_H0).powf(1.0 / N_POLY))
 }
 
-/// Air spring force of the in-series two-chamber strut (reference-parameters.md).
+/// Air spring force of the in-series two-chamber strut (docs/parameters.md).
 fn air_force(s: f64, area: f64, v_l0: f64, v_h0: f64) -> f64 {
     let s_star = v_l0 / area * (1.0 - (P_L0 / P_H0).powf(1.0 / N_POLY));
     let p = if s <= s_star {

@@ -1,4 +1,4 @@
-//! MK7-3 arresting gear (seed section 2.3; reference-parameters.md "MK7 Mod 3
+//! MK7-3 arresting gear (seed section 2.3; docs/parameters.md "MK7 Mod 3
 //! arresting gear"): two purchase cables, the 18:1 reeving, the hydraulic
 //! engine with its cam-programmed constant runout valve and accumulator, two
 //! damper sheave installations and two cable anchor dampers.

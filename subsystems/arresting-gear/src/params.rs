@@ -1,6 +1,6 @@
 //! Every parameter of the MK7-3 gear as one validated value, SI units.
 //!
-//! Tags as in reference-parameters.md: [P] seed paper, [S] public source,
+//! Tags as in docs/parameters.md: [P] seed paper, [S] public source,
 //! [E] engineering estimate made here. The defaults are the MK7-3 set for
 //! this case (16.5 t UAV engaging at 60 m/s with 14 t thrust, seed 4.1).
 

@@ -1,7 +1,7 @@
 //! The purchase cable as one nonlinear tension-only bar (seed 2.3.2: "a
 //! nonlinear tension bar").
 //!
-//! Wire rope stiffens as its strands bed in (reference-parameters.md: "EA
+//! Wire rope stiffens as its strands bed in (docs/parameters.md: "EA
 //! rises with tension"). The law used, with strain eps = e / L (e the
 //! stretch, L the loaded length) and bedding strain eps_t:
 //! - eps <= 0: T = 0 (a rope carries no compression: slack);

@@ -1,5 +1,5 @@
 //! The damper sheaves and anchor dampers soften the engagement tension
-//! spike (reference-parameters.md: "reduces peak cable tension").
+//! spike (docs/parameters.md: "reduces peak cable tension").
 
 mod common;
 

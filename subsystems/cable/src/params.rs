@@ -1,11 +1,11 @@
 //! The cable unit's parameters as one validated value, with the defaults of a
 //! 1-3/8 in MK7-3 deck pendant.
 //!
-//! Tags as in reference-parameters.md: [P] seed paper, [S] public source,
+//! Tags as in docs/parameters.md: [P] seed paper, [S] public source,
 //! [E] engineering estimate made here.
 //!
 //! Pendant height: the seed (section 2.3.3) states a minimum of 0.5 m from
-//! the cable's bottom to the deck; the Navy figure (reference-parameters.md)
+//! the cable's bottom to the deck; the Navy figure (docs/parameters.md)
 //! is 2 in (51 mm) at the lowest point and at most 5.5 in (140 mm) at the
 //! highest. A 0.5 m cable would pass under a hook point only after the hook
 //! has bounced, and over most tires, which contradicts the paper's own tire
@@ -54,7 +54,7 @@ pub struct CableParams {
     /// Default 0.0175 [E] (the cable lies on the deck at the sheave).
     pub sheave_height: f64,
     /// Target element length, m. Default 0.05 [S] (a commercial
-    /// arresting-gear code uses at most 2 in, reference-parameters.md).
+    /// arresting-gear code uses at most 2 in, docs/parameters.md).
     pub element_length: f64,
     /// Element length outside the fine middle, m. Default 0: the whole
     /// pendant at `element_length`. The pendant's ends carry tension waves
@@ -79,7 +79,7 @@ pub struct CableParams {
     pub bending_stiffness: f64,
     /// Pretension at rest, N: the settled tension of the centre element,
     /// which the gear holds at battery. Default 7e3 [E] by the Navy's
-    /// clearance (reference-parameters.md: the cable's bottom at least 2 in,
+    /// clearance (docs/parameters.md: the cable's bottom at least 2 in,
     /// 51 mm, above the deck at its lowest point): on 7.2 m spans of 4.4
     /// kg/m the sag is w s^2 / (8 T) = 280 N.m / T, and the supports hold
     /// the centre at 0.115 m, so T >= 6.2 kN; 7 kN leaves 40 mm of sag
@@ -87,7 +87,7 @@ pub struct CableParams {
     pub pretension: f64,
     /// Minimum breaking force, N (reported, not enforced). Default 912e3
     /// [S]: the cross-deck pendant's 205,000 lbf (Air & Space Smithsonian,
-    /// 2015, reference-parameters.md), a figure for this rope in this use,
+    /// 2015, docs/parameters.md), a figure for this rope in this use,
     /// where the 650-800 kN before was generic 1-3/8 in wire rope.
     pub breaking_strength: f64,
     /// Support positions along y, m. Default -10.8, -3.6, 3.6, 10.8 [P]:
@@ -106,7 +106,7 @@ pub struct CableParams {
     pub support_damping: f64,
     /// Cable-deck contact (seed fig. 15: the cable slaps the deck and
     /// rebounds). Default k 1e7 N/m [E] (about 0.1 m / dt^2 for a 0.22 kg
-    /// node at 1.5e-5 s, reference-parameters.md), xi 0.2 [E], mu 0.3 [S]
+    /// node at 1.5e-5 s, docs/parameters.md), xi 0.2 [E], mu 0.3 [S]
     /// (cable-sheave practice, used for the deck too).
     pub deck: ContactParams,
     /// Hook-cable contact. Default k 1e8 N/m [E] (0.1 m / dt^2 at 0.22 kg and

@@ -1,5 +1,5 @@
 //! The strut's two-chamber air spring (seed eq. 9, in the in-series form of
-//! the data sheet in reference-parameters.md, "Landing gear").
+//! the data sheet in docs/parameters.md, "Landing gear").
 //!
 //! The low-pressure chamber compresses alone, p = p_L0 (V_L0 / (V_L0 - A s))^n,
 //! until its pressure reaches the high chamber's precharge p_H0, at

@@ -1,7 +1,7 @@
 //! The gear's parameters as one validated value, with the defaults of an
-//! F/A-18-class main gear (reference-parameters.md, "Landing gear").
+//! F/A-18-class main gear (docs/parameters.md, "Landing gear").
 //!
-//! Tags as in reference-parameters.md: [S] public source (the 2001 Navy
+//! Tags as in docs/parameters.md: [S] public source (the 2001 Navy
 //! briefing figures the data sheet quotes), [E] engineering estimate made
 //! here; replace an [E] value when a better source turns up.
 

@@ -1,7 +1,7 @@
 //! The hold-down damper: an oil-plus-gas snubber between the fuselage
 //! (attachment A, body frame) and the hook's joint part (attachment B,
 //! `attach_distance` along the shank from the pivot plus `attach_offset`
-//! along the hook z axis). Reference-parameters.md "Arresting hook" (Peng et
+//! along the hook z axis). docs/parameters.md "Arresting hook" (Peng et
 //! al., Acta Aeronautica Sinica 2021): the gas spring pushes the hook down
 //! onto the deck, the orifice damps its rebound.
 //!

@@ -1,7 +1,7 @@
 //! The hook's parameters as one validated value, with the defaults of an
 //! X-47B-class arresting hook.
 //!
-//! Tags as in reference-parameters.md: [P] seed paper, [S] public source,
+//! Tags as in docs/parameters.md: [P] seed paper, [S] public source,
 //! [E] engineering estimate made here. The defaults are chosen consistent
 //! with each other: with the pivot 1.4 m above the deck the tip sphere rests
 //! on the deck at theta = asin((1.4 - 0.03) / 1.6) = 58.9 deg, inside the
@@ -49,7 +49,7 @@ pub struct HookParams {
     pub lateral_stiffness: f64,
     /// Lateral damper c_psi, N.m.s/rad. Default 200 [E].
     pub lateral_damping: f64,
-    /// Hold-down damper (reference-parameters.md, Peng et al. 2021).
+    /// Hold-down damper (docs/parameters.md, Peng et al. 2021).
     pub damper: HoldDownDamper,
     /// Penalty contact stiffness k, N/m. Default 2e7 [E] (k = 0.1 m_eff / dt^2
     /// needs the step, unknown at declare time).

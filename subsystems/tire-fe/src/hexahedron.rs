@@ -185,7 +185,7 @@ impl Hexahedron {
     }
 
     /// Critical step of the element, s: its height over the dilatational
-    /// wave speed sqrt(M / rho) (reference-parameters.md, "Contact and time
+    /// wave speed sqrt(M / rho) (docs/parameters.md, "Contact and time
     /// step"), M the P-wave modulus and rho the (scaled) density.
     pub fn critical_step(&self, p_wave_modulus: f64, density: f64) -> f64 {
         self.length / (p_wave_modulus / density).sqrt()

@@ -9,7 +9,7 @@
 //! are not declared: load-deflection and slip come out of the model.
 //!
 //! Defaults: an F/A-18-class main tire 30x11.5-14.5 at 350 psi
-//! (shared/data/reference-parameters.md, "Tires"). Tags: [P] seed paper,
+//! (docs/parameters.md, "Tires"). Tags: [P] seed paper,
 //! [S] public source, [E] engineering estimate.
 
 use crate::material::MooneyRivlin;
@@ -71,7 +71,7 @@ pub struct TireFeParameters {
     /// non-skid deck, as tire-point].
     pub friction: f64,
     /// `contact_penalty_factor` f of k = f m / dt^2 per tread node, 1.
-    /// Default 0.1 [S: reference-parameters.md, "Contact and time step"].
+    /// Default 0.1 [S: docs/parameters.md, "Contact and time step"].
     pub contact_penalty_factor: f64,
     /// `contact_damping_ratio` xi of seed eq. 4, 1. Default 0.2 [E].
     pub contact_damping_ratio: f64,

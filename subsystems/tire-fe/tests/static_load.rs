@@ -9,7 +9,7 @@ use tailhook_interfaces::harness::UnitHarness;
 use tailhook_tire::TirePoint;
 
 /// Rated load, N: `tire-point`'s linear law, rated load over rated
-/// deflection, 2.2e6 N/m at the 63 mm of reference-parameters.md ("Tires").
+/// deflection, 2.2e6 N/m at the 63 mm of docs/parameters.md ("Tires").
 const RATED_LOAD: f64 = 2.2e6 * 0.063;
 const RIM_RADIUS: f64 = 0.184;
 

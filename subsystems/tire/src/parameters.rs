@@ -3,7 +3,7 @@
 //!
 //! Defaults describe an F/A-18-class main tire, 30x11.5-14.5 (30 in outer
 //! diameter, 11.5 in section width, 14.5 in rim), per
-//! shared/data/reference-parameters.md, "Tires"; [E] marks an engineering
+//! docs/parameters.md, "Tires"; [E] marks an engineering
 //! estimate to replace when a measured value turns up.
 
 use crate::slip::SlipCurves;

@@ -10,7 +10,7 @@ use tailhook_arresting_gear::{ArrestingGear, ArrestingGearParams, EnergyLedger};
 
 /// Standard gravity, m/s^2.
 pub const G: f64 = 9.80665;
-/// The pendant's EA, N (reference-parameters.md: 36-45 MN).
+/// The pendant's EA, N (docs/parameters.md: 36-45 MN).
 pub const PENDANT_EA: f64 = 40e6;
 /// Pendant leg loss: Kelvin-Voigt damping as a fraction of the leg
 /// stiffness, s. 1.5e-3 s is a loss factor of 0.1 at the 11 Hz the payout

@@ -25,7 +25,7 @@
 //! damping (the characteristic polynomial (1 + a) z^2 - (2 - W^2) z + (1 - a),
 //! a = alpha dt / 2, W = omega dt, has its roots in the unit disc iff W < 2),
 //! while a lagged damping force (alpha M v_{n-1/2}) cuts the limit to
-//! (2 / omega)(sqrt(1 + xi^2) - xi) (reference-parameters.md, "Contact and
+//! (2 / omega)(sqrt(1 + xi^2) - xi) (docs/parameters.md, "Contact and
 //! time step"). Damping acts on nodes with finite mass only (an infinite mass
 //! is a node the unit drives).
 //!

@@ -3,7 +3,7 @@
 //! The scheme is stable for omega_max dt < 2 (omega_max the highest
 //! circular frequency of the lumped system); the highest element frequency
 //! bounds omega_max from above, so the smallest element step is safe, and
-//! solvers take 0.9 of it (reference-parameters.md, "Contact and time step").
+//! solvers take 0.9 of it (docs/parameters.md, "Contact and time step").
 //!
 //! Beam element step: 2 / omega_e with omega_e the exact highest frequency
 //! of one free element on its own lumped mass ([`crate::beam::Beam::lumped_mass`]:

@@ -5,7 +5,7 @@ use std::f64::consts::PI;
 
 /// Damping ratio of a linear spring-dashpot contact that rebounds with the
 /// coefficient of restitution `e` (0 < e <= 1):
-/// xi = -ln(e) / sqrt(pi^2 + ln(e)^2) (reference-parameters.md, "Arresting
+/// xi = -ln(e) / sqrt(pi^2 + ln(e)^2) (docs/parameters.md, "Arresting
 /// hook").
 ///
 /// It inverts e = exp(-pi xi / sqrt(1 - xi^2)): the velocity ratio of a
@@ -43,7 +43,7 @@ pub fn damping_ratio_for_restitution_with_cutoff(e: f64) -> f64 {
 }
 
 /// Penalty stiffness from the slave mass and the step, k = f m / dt^2, N/m
-/// (reference-parameters.md, "Contact and time step": f about 0.1).
+/// (docs/parameters.md, "Contact and time step": f about 0.1).
 ///
 /// Why this form: the contact's own frequency is then sqrt(f) / dt, so the
 /// contact is resolved with 2 pi / sqrt(f) steps per period (about 20 at

@@ -14,7 +14,7 @@
 //! Eq. 2 sums f_se and f_sv with no cut-off, so near separation the damper
 //! pulls; [`PenaltyContact::tension_cutoff`] clamps f_s at zero instead
 //! (no adhesion). The seed form is the default because the restitution
-//! calibration of reference-parameters.md assumes it; with the cut-off use
+//! calibration of docs/parameters.md assumes it; with the cut-off use
 //! [`damping_ratio_for_restitution_with_cutoff`].
 
 pub mod calibration;

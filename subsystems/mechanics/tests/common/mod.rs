@@ -9,7 +9,7 @@ use tailhook_mechanics::central_difference::{CentralDifference, stable_step};
 use tailhook_mechanics::rotation::exp_map;
 use tailhook_mechanics::{Beam, NodalLoad, NodalMass, NodeState, Section};
 
-/// Steel of the hook (reference-parameters.md, "Arresting hook").
+/// Steel of the hook (docs/parameters.md, "Arresting hook").
 pub const E: f64 = 210e9;
 pub const NU: f64 = 0.3;
 pub const RHO: f64 = 7850.0;
