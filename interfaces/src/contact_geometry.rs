@@ -1,5 +1,5 @@
 //! The contact shape a body publishes on its node, so a unit that touches
-//! it uses the shape the body has (DESIGN.md section 3, "contact coupling at
+//! it uses the shape the body has (docs/design.md section 3, "contact coupling at
 //! shared interface nodes").
 //!
 //! The hook head is a chain of [`HEAD_CAPSULE_COUNT`] capsules in the head

@@ -1,4 +1,4 @@
-//! The energy ledger per unit (DESIGN.md section 6): for every unit the
+//! The energy ledger per unit (docs/design.md section 6): for every unit the
 //! scenario lists under `[ledger.UNIT]`, the change of its kinetic,
 //! potential and strain energy and of what it dissipated, from the energy
 //! outputs it reports, beside the work done on it through its ports (from

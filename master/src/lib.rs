@@ -14,6 +14,7 @@ pub mod interrupt;
 pub mod ledger;
 pub mod limits;
 pub mod metrics;
+pub mod observe;
 pub mod plot;
 pub mod plugins;
 pub mod record;

@@ -139,6 +139,30 @@ impl Limits {
     }
 }
 
+/// The limits only judge: they read the metrics (summarized before them)
+/// once the run has ended.
+impl crate::observe::RunObserver for Limits {
+    fn name(&self) -> &'static str {
+        "limits"
+    }
+
+    fn summarize(&self, summary: &mut Map<String, Value>, end: &crate::observe::RunEnd<'_>) {
+        let verdict = (!self.is_empty()).then(|| match (end.interrupted, end.failure) {
+            (Some(signal), None) => self.not_judged(&format!(
+                "interrupted by {} at t = {} s: the limits judge a whole run",
+                crate::interrupt::name(signal),
+                crate::scenario::Clock::seconds(end.simulated_until)
+            )),
+            _ => {
+                let none = Map::new();
+                let metrics = summary.get("metrics").and_then(Value::as_object).unwrap_or(&none);
+                self.verdict(metrics, end.failure.map(|f| f.unit.as_str()))
+            }
+        });
+        summary.insert("verdict".into(), serde_json::json!(verdict));
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

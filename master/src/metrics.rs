@@ -516,3 +516,23 @@ fn ripple(m: &Metric) -> Option<f64> {
 fn at_metric_now(m: &Metric, before: &[Metric], t: f64) -> bool {
     m.at_metric.is_none_or(|r| before[r].seen && before[r].time == t)
 }
+
+impl crate::observe::RunObserver for Metrics {
+    fn name(&self) -> &'static str {
+        "metrics"
+    }
+
+    fn start(&mut self, at: &crate::observe::Moment<'_>) -> std::io::Result<()> {
+        self.observe(crate::scenario::Clock::seconds(at.ticks), at.sys);
+        Ok(())
+    }
+
+    fn step_taken(&mut self, at: &crate::observe::Moment<'_>) -> std::io::Result<()> {
+        self.observe(crate::scenario::Clock::seconds(at.ticks), at.sys);
+        Ok(())
+    }
+
+    fn summarize(&self, summary: &mut Map<String, Value>, _end: &crate::observe::RunEnd<'_>) {
+        summary.insert("metrics".into(), Value::Object(self.to_json()));
+    }
+}

@@ -481,7 +481,7 @@ fn hook_fe_runs_with_held_inputs() {
     assert!(residual.abs() < 1e3, "hook residual {residual} J");
 }
 
-/// DESIGN.md section 3: the coupling's energy error falls with the macro
+/// docs/design.md section 3: the coupling's energy error falls with the macro
 /// step. The level case at hook-rigid + cable-fe + point tires through the
 /// first impact and the first 0.4 s of the arrest (0.5 s), macro steps 0.2 /
 /// 0.1 / 0.05 ms: the energy the joins' exchange creates, summed as

@@ -1,7 +1,7 @@
 //! CSV recording on request: one row per recording instant, one column per
 //! unit output (`unit.variable [unit]`).
 
-use super::Observer;
+use super::Recorder;
 use crate::system::System;
 use std::fs::File;
 use std::io::{BufWriter, Write};
@@ -18,7 +18,7 @@ impl CsvRecorder {
     }
 }
 
-impl Observer for CsvRecorder {
+impl Recorder for CsvRecorder {
     fn begin(&mut self, sys: &System, master_signals: &[String]) -> std::io::Result<()> {
         let out = self.out.as_mut().expect("open until end");
         write!(out, "t [s]")?;

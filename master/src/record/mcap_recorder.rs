@@ -2,14 +2,14 @@
 //! JSON schema, timestamps = simulation time in ns (Foxglove reads them as
 //! Unix-epoch ns: a run starts at 1970-01-01T00:00:00).
 //!
-//! The MCAP writer finishes the file (summary, footer) in [`Observer::end`]
+//! The MCAP writer finishes the file (summary, footer) in [`Recorder::end`]
 //! and again on drop, so a run that fails or panics still leaves a valid file.
 //! A run killed outright leaves the chunks closed so far: the first holds the
 //! schemas and channels, and one closes every [`super::FLUSH_EVERY_S`] of
 //! wall time, so a reader recovers all but the last second.
 
 use super::scene::{FRAME_TRANSFORMS_SCHEMA, SCENE_UPDATE_SCHEMA, Scene};
-use super::{JsonLayout, Observer};
+use super::{JsonLayout, Recorder};
 use crate::system::System;
 use std::collections::BTreeMap;
 use std::fs::File;
@@ -82,7 +82,7 @@ impl McapRecorder {
     }
 }
 
-impl Observer for McapRecorder {
+impl Recorder for McapRecorder {
     fn begin(&mut self, sys: &System, master_signals: &[String]) -> std::io::Result<()> {
         let w = self.writer.as_mut().expect("writer is open until end");
         w.write_metadata(&mcap::records::Metadata { name: "tailhook.run".into(), metadata: self.metadata.clone() })

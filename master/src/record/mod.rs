@@ -1,5 +1,6 @@
-//! Observers of a run, kept apart from the algorithms: recorders write what
-//! the units output at recording instants; they never change the simulation.
+//! Recorders of a run, kept apart from the algorithms: they write what the
+//! units output at recording instants and never change the simulation; the
+//! run shows them the system through [`crate::observe::Recording`].
 
 mod cadence;
 mod csv;
@@ -19,7 +20,7 @@ use crate::system::System;
 ///
 /// Besides every unit's outputs it records the master's own signals (the
 /// energy audit, the macro step in use), named once in `begin`.
-pub trait Observer {
+pub trait Recorder {
     /// Before the first record (after the units are loaded).
     fn begin(&mut self, sys: &System, master_signals: &[String]) -> std::io::Result<()>;
     /// The system and the master's signals at `ticks` (ns of simulation time).

@@ -1,7 +1,7 @@
 //! `tailhook-cable`: the deck pendant across the deck, its four wire rope
 //! supports, and every contact with the cable (hook-cable, tire-cable,
 //! cable-deck), coupled at the deck sheaves to the MK7-3 arresting gear of
-//! `tailhook-arresting-gear` (seed sections 2.3 and 4.2; DESIGN.md sections
+//! `tailhook-arresting-gear` (seed sections 2.3 and 4.2; docs/design.md sections
 //! 3-4; issue 6).
 //!
 //! Two fidelity levels with the same ports: [`CableString`] (lumped masses,

@@ -3,7 +3,7 @@
 //!
 //! Each macro step runs n = ceil(h / dt_stable) central difference
 //! sub-steps. The hook head and the wheels are read as the master's input
-//! polynomials at each sub-step's start. Hook coupling (DESIGN.md section 3):
+//! polynomials at each sub-step's start. Hook coupling (docs/design.md section 3):
 //! the head carries a local proxy through the sub-steps, a displacement
 //! delta with delta'' = (F(tau) - F_prev) / m_eff added to the input motion,
 //! where F_prev is the load the hook was last given (its motion already

@@ -1,4 +1,4 @@
-//! Hook-cable contact across the unit boundary (DESIGN.md section 3): a
+//! Hook-cable contact across the unit boundary (docs/design.md section 3): a
 //! 40 kg hook head, integrated here as a free point mass from the mean loads
 //! the unit returns, hits the pendant centre at 60 m/s (gear coupled). The
 //! energy the coupling creates, the head's kinetic energy change plus the

@@ -14,6 +14,8 @@
 //! - [`stress`]: von Mises stress along the shank;
 //! - [`modal_stress`]: that stress through the shank's first bending mode;
 //! - [`ports`]: the variables both levels share;
+//! - [`head`]: the head's capsule chain (its default and parameters), which
+//!   both levels publish on their head node for the cable's contact;
 //! - [`regions`]: hook regions and stress stations;
 //! - [`phase`]: the bounce phase (rebound n up or down, deck drag);
 //! - [`unit`]: the `hook-rigid` unit and its RK4 sub-stepping;

@@ -15,7 +15,7 @@
 //!
 //! Conventions: SI units; vectors in the deck frame D unless a name says
 //! otherwise; orientations map the node frame to D; angular velocities are in
-//! D (as the `<node>.w` ports of DESIGN.md section 3).
+//! D (as the `<node>.w` ports of docs/design.md section 3).
 
 pub mod beam;
 pub mod central_difference;

@@ -2,7 +2,7 @@
 //!
 //! Aerodynamic data are published in aerospace body axes: x forward, y right,
 //! z down (forces X, Y, Z, moments L, M, N, rates p, q, r; seed eq. 7).
-//! tailhook's body frame is x forward, y left, z up (DESIGN.md section 3). The
+//! tailhook's body frame is x forward, y left, z up (docs/design.md section 3). The
 //! two differ by a half turn about x: (x, y, z)_aero = (x, -y, -z)_zup, for
 //! vectors and, since the map is a proper rotation, for moments and rates too.
 

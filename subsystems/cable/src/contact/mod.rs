@@ -1,4 +1,4 @@
-//! Every contact the cable owns (DESIGN.md section 3: the cable unit owns
+//! Every contact the cable owns (docs/design.md section 3: the cable unit owns
 //! hook-cable, tire-cable and cable-deck contact), each with the penalty law
 //! of seed eq. 2-6 from tailhook-mechanics. The laws cut the normal force
 //! off at zero (no adhesion: a rope does not stick to a deck or a hook).
