@@ -1,5 +1,12 @@
 //! Named results for summary.json, evaluated at every macro step (not only at
-//! recording instants, so a peak between records is not missed).
+//! recording instants, so a peak between records is not missed). What each
+//! kind takes is one table (kinds.rs); how it is evaluated is its case in
+//! [`Metrics::observe`]; the ripple's statistic is ripple.rs.
+
+mod kinds;
+mod ripple;
+
+use kinds::{When, only};
 
 use crate::reference::{self, Reference};
 use crate::scenario::{MetricKind, MetricSpec, Scenario, ScenarioError};
@@ -92,8 +99,9 @@ impl Metrics {
                     .ok_or_else(|| err(k, format!("\"{s}\" is not an output of any unit (expected unit.output)")))
             };
             let signal = find("signal", signal)?;
-            let reference = match (kind, rs) {
-                (MetricKind::MaxAbsError, Some(r)) => {
+            let (kind_name, takes) = kinds::takes(*kind);
+            let reference = match (takes.reference, rs) {
+                (true, Some(r)) => {
                     let Some(model) = &reference else {
                         return Err(err("reference", "needs a [reference] table".into()));
                     };
@@ -101,149 +109,52 @@ impl Metrics {
                         err("reference", format!("the reference has no signal \"{r}\"; it has {:?}", model.signals()))
                     })?)
                 }
-                (MetricKind::MaxAbsError, None) => {
-                    return Err(err("reference", "max-abs-error needs a reference signal".into()));
-                }
-                (_, Some(_)) => return Err(err("reference", "only max-abs-error takes a reference".into())),
-                (_, None) => None,
+                (true, None) => return Err(err("reference", format!("{kind_name} needs a reference signal"))),
+                (false, Some(_)) => return Err(err("reference", only("a reference", |t| t.reference))),
+                (false, None) => None,
             };
-            let needs_threshold = matches!(
-                kind,
-                MetricKind::FirstTimeAbove
-                    | MetricKind::DescentAfter
-                    | MetricKind::LocalMaxima
-                    | MetricKind::IntervalChanges
-                    | MetricKind::IntervalMaxima
-                    | MetricKind::MaxWithin
-                    | MetricKind::TimeOfMaxWithin
-                    | MetricKind::MeanWithin
-                    | MetricKind::MeanDropRate
-                    | MetricKind::Ripple
-            );
-            let threshold = match (needs_threshold, threshold) {
-                (true, Some(t)) => *t,
-                (true, None) => return Err(err("threshold", "this kind needs a threshold".into())),
-                (false, Some(_)) => {
-                    return Err(err(
-                        "threshold",
-                        "only first-time-above, descent-after, local-maxima and interval-changes take a threshold"
-                            .into(),
-                    ));
-                }
-                (false, None) => 0.0,
+            let number = |key: &str, value: &Option<f64>, which: fn(&kinds::Takes) -> kinds::Number| {
+                kinds::number(*kind, key, *value, which).map_err(|m| err(key, m))
             };
-            let when = match (kind, when) {
-                (MetricKind::DescentAfter, Some(list)) if !list.is_empty() => {
-                    list.iter().map(|s| find("when", s)).collect::<Result<Vec<_>, _>>()?
-                }
-                (MetricKind::DescentAfter, _) => {
-                    return Err(err("when", "descent-after needs a list of signals".into()));
-                }
-                (
-                    MetricKind::IntervalChanges
-                    | MetricKind::IntervalMaxima
-                    | MetricKind::MaxWithin
-                    | MetricKind::TimeOfMaxWithin
-                    | MetricKind::MeanWithin
-                    | MetricKind::MeanDropRate
-                    | MetricKind::Ripple,
-                    Some(list),
-                ) if list.len() == 1 => vec![find("when", &list[0])?],
-                (
-                    MetricKind::IntervalChanges
-                    | MetricKind::IntervalMaxima
-                    | MetricKind::MaxWithin
-                    | MetricKind::TimeOfMaxWithin
-                    | MetricKind::MeanWithin
-                    | MetricKind::MeanDropRate
-                    | MetricKind::Ripple,
-                    _,
-                ) => {
-                    return Err(err("when", "this kind needs exactly one signal, e.g. [\"hook.in_contact\"]".into()));
-                }
-                (_, Some(_)) => {
+            let threshold = number("threshold", threshold, |t| t.threshold)?;
+            let window = number("window", window, |t| t.window)?;
+            let average = number("average", average, |t| t.average)?;
+            let before_stop = number("before_stop", before_stop, |t| t.before_stop)?;
+            let scale = number("scale", scale, |t| t.scale)?;
+            let when = match (takes.when, when) {
+                (When::No, None) => Vec::new(),
+                (When::No, Some(_)) => return Err(err("when", only("`when`", |t| t.when != When::No))),
+                (When::One, Some(list)) if list.len() == 1 => vec![find("when", &list[0])?],
+                (When::One, _) => {
                     return Err(err(
                         "when",
-                        "only descent-after, interval-changes and interval-maxima take `when`".into(),
+                        format!("{kind_name} needs exactly one signal, e.g. [\"hook.in_contact\"]"),
                     ));
                 }
-                (_, None) => Vec::new(),
-            };
-            let labels = match (kind, labels) {
-                (MetricKind::Label, Some(l)) if !l.is_empty() => l.clone(),
-                (MetricKind::Label, _) => {
-                    return Err(err("labels", "label needs a non-empty list of names for the codes 1, 2, ...".into()));
+                (When::Some, Some(list)) if !list.is_empty() => {
+                    list.iter().map(|s| find("when", s)).collect::<Result<Vec<_>, _>>()?
                 }
-                (_, Some(_)) => return Err(err("labels", "only label takes `labels`".into())),
-                (_, None) => Vec::new(),
+                (When::Some, _) => return Err(err("when", format!("{kind_name} needs a list of signals"))),
             };
-            let windowed = matches!(
-                kind,
-                MetricKind::MaxWithin
-                    | MetricKind::TimeOfMaxWithin
-                    | MetricKind::MeanWithin
-                    | MetricKind::MaxDropRate
-                    | MetricKind::Ripple
-            );
-            let window = match (windowed, kind, window) {
-                (true, _, Some(w)) | (false, MetricKind::DescentAfter, Some(w)) if w.is_finite() && *w > 0.0 => *w,
-                (true, _, _) => return Err(err("window", "this kind needs a window > 0 (s)".into())),
-                (false, MetricKind::DescentAfter, Some(_)) => {
-                    return Err(err("window", "expected a window > 0 (s), or none for the whole run".into()));
-                }
-                (false, _, Some(_)) => {
+            let labels = match (takes.labels, labels) {
+                (true, Some(l)) if !l.is_empty() => l.clone(),
+                (true, _) => {
                     return Err(err(
-                        "window",
-                        "only max-within, time-of-max-within, mean-within, max-drop-rate, ripple and descent-after \
-                         take a window"
-                            .into(),
+                        "labels",
+                        format!("{kind_name} needs a non-empty list of names for the codes 1, 2, ..."),
                     ));
                 }
-                (false, _, None) => 0.0,
+                (false, Some(_)) => return Err(err("labels", only("`labels`", |t| t.labels))),
+                (false, None) => Vec::new(),
             };
-            let average = match (kind, average) {
-                (MetricKind::MaxWithin | MetricKind::TimeOfMaxWithin, Some(a)) if a.is_finite() && *a >= 0.0 => *a,
-                (MetricKind::MaxWithin | MetricKind::TimeOfMaxWithin, Some(_)) => {
-                    return Err(err("average", "expected a duration >= 0 (s)".into()));
-                }
-                (MetricKind::Ripple, Some(a)) if a.is_finite() && *a > 0.0 => *a,
-                (MetricKind::Ripple, _) => {
-                    return Err(err("average", "ripple needs the moving mean's length, a duration > 0 (s)".into()));
-                }
-                (_, Some(_)) => {
-                    return Err(err(
-                        "average",
-                        "only max-within, time-of-max-within and ripple take an average".into(),
-                    ));
-                }
-                (_, None) => 0.0,
-            };
-            let before_stop = match (kind, before_stop) {
-                (MetricKind::Ripple, Some(b)) if b.is_finite() && *b >= 0.0 => *b,
-                (MetricKind::Ripple, Some(_)) => {
-                    return Err(err("before_stop", "expected a duration >= 0 (s)".into()));
-                }
-                (_, Some(_)) => return Err(err("before_stop", "only ripple takes before_stop".into())),
-                (_, None) => 0.0,
-            };
-            let rate = matches!(kind, MetricKind::MaxDropRate | MetricKind::MeanDropRate);
-            let scale = match (rate, scale) {
-                (true, Some(s)) if s.is_finite() => *s,
-                (true, Some(_)) => return Err(err("scale", "expected a finite factor".into())),
-                (true, None) => 1.0,
-                (false, Some(_)) => {
-                    return Err(err("scale", "only max-drop-rate and mean-drop-rate take a scale".into()));
-                }
-                (false, None) => 1.0,
-            };
-            let at_metric = match (kind, at_metric) {
-                (MetricKind::Label | MetricKind::Final, Some(m)) => Some(
+            let at_metric = match (takes.at_metric, at_metric) {
+                (true, Some(m)) => Some(
                     items
                         .iter()
                         .position(|x: &Metric| &x.name == m)
                         .ok_or_else(|| err("at_metric", format!("\"{m}\" is not a metric listed before this one")))?,
                 ),
-                (_, Some(_)) => return Err(err("at_metric", "only label and final take at_metric".into())),
+                (false, Some(_)) => return Err(err("at_metric", only("at_metric", |t| t.at_metric))),
                 (_, None) => None,
             };
             let stop_when = stop_when.as_ref().map(|s| find("stop_when", s)).transpose()?;
@@ -470,45 +381,13 @@ impl Metrics {
                         json!(m.maxima)
                     }
                     MetricKind::Label => json!(m.labels[m.value.round() as usize - 1]),
-                    MetricKind::Ripple => json!(ripple(m)?),
+                    MetricKind::Ripple => json!(ripple::value(&m.history, m.average, m.before_stop)?),
                     _ => json!(m.value),
                 };
                 Some((m.name.clone(), v))
             })
             .collect()
     }
-}
-
-/// A ripple metric's value from its samples: rms of x minus its centred
-/// moving mean (the samples within average / 2 either side, cut at the
-/// record's ends) over the samples up to before_stop before the last, as
-/// a fraction of their mean; None without samples or with a zero mean.
-fn ripple(m: &Metric) -> Option<f64> {
-    let samples = &m.history;
-    let t_end = samples.back()?.0 - m.before_stop;
-    let prefix: Vec<f64> = std::iter::once(0.0)
-        .chain(samples.iter().scan(0.0, |sum, &(_, x)| {
-            *sum += x;
-            Some(*sum)
-        }))
-        .collect();
-    let half = 0.5 * m.average;
-    let (mut lo, mut hi) = (0, 0);
-    let (mut sum, mut squares, mut count) = (0.0, 0.0, 0usize);
-    for &(t, x) in samples.iter().take_while(|(t, _)| *t <= t_end) {
-        while samples[lo].0 < t - half {
-            lo += 1;
-        }
-        while hi < samples.len() && samples[hi].0 <= t + half {
-            hi += 1;
-        }
-        let mean = (prefix[hi] - prefix[lo]) / (hi - lo) as f64;
-        sum += x;
-        squares += (x - mean).powi(2);
-        count += 1;
-    }
-    let mean = sum / count as f64;
-    (count > 0 && mean != 0.0).then(|| (squares / count as f64).sqrt() / mean.abs())
 }
 
 /// Whether `m` takes its value now: always without `at_metric`, else when
