@@ -115,7 +115,7 @@ fn transverse_impact_force(v: f64, ea: f64, m: f64, t0: f64) -> f64 {
 /// d = 4 m). The closed form is for a constant speed on a straight,
 /// unsupported string; the head slows through the window and the pendant
 /// lies sagged on its supports, so the force may fall short of it: band
-/// 0.75-1.05 (measured 0.89 at d = 4 m: 59 kN against 67 kN; the paper's
+/// 0.75-1.05 (measured 0.97 at d = 4 m: 62.5 kN against 64.6 kN at 47.5 m/s; the paper's
 /// 54 kN lies in the band too). The instantaneous peak (the hook's own
 /// impact) is reported beside it and is higher than the mean.
 #[test]
@@ -346,11 +346,12 @@ fn first_impact_is_converged_in_coupling_and_mesh() {
 /// The base fidelity of the issue (hook-fe, cable-fe, point tires) runs the
 /// whole arrest: the FE hook catches the pendant and the aircraft stops
 /// inside the MK7 envelope (within 104 m at a mean 1.8-2.5 g; measured
-/// 95.5 m, 2.23 g), its first-impact force within 25 % of hook-rigid's
-/// (measured 61.4 against 59.1 kN). Regression: with the lip reaching 100
+/// 95.3 m, 2.24 g), its first-impact force within 25 % of hook-rigid's
+/// (measured 64.0 against 62.5 kN). Regression: with the lip reaching 100
 /// mm the FE head rode over the pendant (runout 252 m).
 ///
-/// The ledger closes within 1e-3 (measured 9.5e-5, hook-rigid's 8.2e-5).
+/// The ledger closes within 1e-3 (measured 4.3e-4 since the contact
+/// damping went to 0.2, docs/calibration.md entry 20; hook-rigid's 6.4e-5).
 /// Regression: hook-fe gave the cable the rigid hook's I / L^2 (11 kg) as
 /// the mass of its proxy of the head, the proxy lagged the FE head, whose
 /// hook-point node carries 1.32 kg, and the exchange created 78 kJ
