@@ -185,6 +185,54 @@ mod tests {
         (history, incident, lead.dissipated)
     }
 
+    /// The terminal node's speed after `steps` sub-steps of `dt` from a
+    /// 1 um/s kick along the rope, with a dashpot 50 times the purchase
+    /// cable's on a 0.11 kg terminal node: the dashpot, not the springs,
+    /// sets the step bound there (2 m / Z = 0.30 us against the elements'
+    /// 17 us). The kick is small so that the dashpot's force stays below
+    /// the 50 kN pretension throughout: the cap that keeps the lead from
+    /// compression would otherwise clip the growth.
+    fn kicked_terminal(dt_fraction_of_bound: f64, steps: usize) -> (f64, f64) {
+        let mut points = vec![Vector3::new(0.0, -LEAD, 0.0)];
+        points.extend((0..=4).map(|i| Vector3::new(0.0, i as f64 * SPACING, 0.0)));
+        let mut rope = Rope::through(points, EA, MU, 0.0, 50e3);
+        rope.mass[1] = 0.5 * MU * SPACING;
+        rope.inv_mass[1] = 1.0 / rope.mass[1];
+        let mut lead = LeadImpedance::new(50.0 * 14.85e3);
+        let bound = lead.stable_step(&rope) / SAFETY_FACTOR;
+        rope.v[1].y = 1e-6;
+        for _ in 0..steps {
+            rope.internal_forces();
+            lead.apply(&mut rope, [0.0; 2]);
+            rope.step(dt_fraction_of_bound * bound, 0.0);
+        }
+        (rope.v[1].y.abs(), bound)
+    }
+
+    /// The bound stable_step states (over the safety factor) is the
+    /// critical step of a dashpot on lagged velocities: the speed changes
+    /// by a factor 1 - Z dt / m per step, -0.8 at 0.9 of the bound and -1.2
+    /// at 1.1 of it, so after 50 steps 0.8^50 = 1.4e-5 and 1.2^50 = 9.1e3
+    /// times the kick. Measured 1.3e-5 and 7.2e2 (the growth is 1.14 a
+    /// step, not 1.2: the lead's and the first element's springs take part
+    /// in each swing). Asserted: below 1e-3 and above 1e2 times the kick
+    /// (decay and growth, each a decade inside the measured), and the bound
+    /// within 1 % of 2 m / Z, what (2 / omega)(sqrt(1 + xi^2) - xi) tends
+    /// to for so heavy a dashpot (xi = 84; measured 6e-4).
+    #[test]
+    fn the_lead_dashpot_s_step_bound_is_the_critical_step_of_a_lagged_dashpot() {
+        let (below, bound) = kicked_terminal(0.9, 50);
+        let (above, _) = kicked_terminal(1.1, 50);
+        let closed = 2.0 * (0.5 * MU * SPACING) / (50.0 * 14.85e3);
+        let (below, above) = (below / 1e-6, above / 1e-6);
+        println!(
+            "bound {bound:.4e} s (2 m / Z = {closed:.4e} s); after 50 steps {below:.2e} of the kick at 0.9, {above:.2e} at 1.1"
+        );
+        assert!((bound / closed - 1.0).abs() < 0.01, "bound {bound} vs {closed}");
+        assert!(below < 1e-3, "stable step: {below} of the kick");
+        assert!(above > 1e2, "past the bound: {above} of the kick");
+    }
+
     /// Largest excursion of `h` (signed) between sample indices a..b.
     fn extreme(h: &[f64], a: usize, b: usize) -> f64 {
         h[a..b].iter().copied().fold(0.0, |m: f64, x| if x.abs() > m.abs() { x } else { m })
