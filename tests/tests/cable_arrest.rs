@@ -167,6 +167,7 @@ fn a_pendant_ten_times_past_its_strength_stops_the_run() {
 /// at 70 m/s; the hardest deceleration 9.9 g, 12 t at 70 m/s: the cam set
 /// for 60 m/s meets 36 % more energy).
 #[test]
+#[ignore = "slow (70 s): the full suite runs it, cargo test --release --workspace -- --include-ignored"]
 fn off_design_arrests_stay_within_the_rating() {
     for (m, v) in [(12000.0, 50.0), (12000.0, 70.0), (16500.0, 60.0), (20000.0, 50.0), (20000.0, 70.0)] {
         let out = tempfile::tempdir().unwrap();

@@ -172,6 +172,7 @@ fn tire_cable_cases_of_the_seed() {
 /// rigid wheel while the tread deforms under it; 2.4 kJ without a cable).
 /// 0.3 s: the wheels cross the pendant at 89 ms.
 #[test]
+#[ignore = "slow (18 s): the full suite runs it, cargo test --release --workspace -- --include-ignored"]
 fn fe_main_tires_roll_over_the_pendant_at_d_10() {
     let plugin = toml::Value::String("tire-fe".into());
     let s = run(&[
@@ -215,6 +216,7 @@ fn cable_levels_agree_on_the_engagement_time() {
 /// whose default rim (0.216 m) was the main tire's; the rim now defaults to
 /// the tire's own proportions.
 #[test]
+#[ignore = "slow (21 s): the full suite runs it, cargo test --release --workspace -- --include-ignored"]
 fn every_fidelity_combination_checks() {
     ensure_plugins();
     let file = workspace_root().join("scenarios/paper/engagement.toml");
@@ -249,6 +251,7 @@ fn every_fidelity_combination_checks() {
 /// cable-string + tire-fe measured 84 kN (the force flipping between the lip
 /// and the groove) and the bound was 50 %.
 #[test]
+#[ignore = "slow (69 s): the full suite runs it, cargo test --release --workspace -- --include-ignored"]
 fn every_fidelity_combination_runs_through_the_first_impact() {
     let short = ("master.stop_time", toml::Value::Float(0.095));
     let base = run(std::slice::from_ref(&short));
@@ -283,6 +286,7 @@ fn every_fidelity_combination_runs_through_the_first_impact() {
 /// tension waves running between the hook and the gear, 2 ms swings of
 /// 200 kN, and the mesh change at 4 m reflects a little of the shortest.
 #[test]
+#[ignore = "slow (57 s): the full suite runs it, cargo test --release --workspace -- --include-ignored"]
 fn graded_pendant_agrees_with_the_uniform_one() {
     let graded = run(&[]);
     let uniform = run(&[("units.cable.parameters.coarse_element_length", toml::Value::Float(0.0))]);
@@ -329,6 +333,7 @@ fn hook_fe_exchange_with_the_engaged_pendant_stays_bounded() {
 /// the instantaneous peak grows (a lighter node struck harder for a shorter
 /// time), which is why the mean is the figure.
 #[test]
+#[ignore = "slow (17 s): the full suite runs it, cargo test --release --workspace -- --include-ignored"]
 fn first_impact_is_converged_in_coupling_and_mesh() {
     let short = ("master.stop_time", toml::Value::Float(0.09));
     let base = run(std::slice::from_ref(&short));
@@ -366,6 +371,7 @@ fn first_impact_is_converged_in_coupling_and_mesh() {
 /// 0.05 ms the ledger closes to 2.1 %; docs/results.md), so the ledger is checked at
 /// the shipped step only.
 #[test]
+#[ignore = "slow (67 s): the full suite runs it, cargo test --release --workspace -- --include-ignored"]
 fn hook_fe_arrests_the_aircraft() {
     let fe = ("units.hook.plugin", toml::Value::String("hook-fe".into()));
     let s = run(std::slice::from_ref(&fe));
@@ -398,6 +404,7 @@ fn hook_fe_arrests_the_aircraft() {
 /// engagement sweeps now starts with all three tires clear of the deck (deflection 0
 /// at t = 0, from the first recorded sample).
 #[test]
+#[ignore = "slow (47 s): the full suite runs it, cargo test --release --workspace -- --include-ignored"]
 fn shipped_sweeps_start_with_every_tire_clear_of_the_deck() {
     ensure_plugins();
     for file in [
@@ -517,6 +524,7 @@ fn coupling_error_falls_with_the_macro_step() {
 /// never put in more than 0.05 % of the energy the arrest takes (the
 /// issue's bound; measured 5.8 kJ, 0.014 %).
 #[test]
+#[ignore = "slow (23 s): the full suite runs it, cargo test --release --workspace -- --include-ignored"]
 fn sliding_throat_arrests_like_the_penalty_contact_and_is_passive() {
     let on = ("units.cable.parameters.throat_slide_speed", toml::Value::Float(20.0));
     let s = run(&[on]);
@@ -559,6 +567,7 @@ fn sliding_throat_arrests_like_the_penalty_contact_and_is_passive() {
 /// s, and moves with the swing's rate: +14 / +5 % (+10 / +7 %) for its mean.
 /// Only its step convergence is asserted (within 0.14 %).
 #[test]
+#[ignore = "slow (73 s): the full suite runs it, cargo test --release --workspace -- --include-ignored"]
 fn engagement_peaks_converge_in_mesh_and_step() {
     let f = toml::Value::Float;
     for slide in [0.0, 20.0] {

@@ -17,6 +17,7 @@ fn scenario_files(dir: &std::path::Path, out: &mut Vec<std::path::PathBuf>) {
 }
 
 #[test]
+#[ignore = "slow (66 s): the full suite runs it, cargo test --release --workspace -- --include-ignored"]
 fn every_shipped_scenario_checks() {
     ensure_plugins();
     let mut files = Vec::new();

@@ -40,6 +40,7 @@ fn run(fe: bool) -> serde_json::Value {
 }
 
 #[test]
+#[ignore = "slow (11 s): the full suite runs it, cargo test --release --workspace -- --include-ignored"]
 fn landing_with_fe_main_tires_compares_with_point_tires() {
     let point = run(false);
     let fe = run(true);

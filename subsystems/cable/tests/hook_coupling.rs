@@ -64,6 +64,7 @@ fn run(h: f64, proxy: bool) -> Outcome {
 }
 
 #[test]
+#[ignore = "slow (28 s): the full suite runs it, cargo test --release --workspace -- --include-ignored"]
 fn coupling_error_falls_with_the_macro_step_and_the_cable_sits_in_the_groove() {
     let mut errors = Vec::new();
     for h in [4e-4, 2e-4, 1e-4] {

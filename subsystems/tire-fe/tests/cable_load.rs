@@ -15,6 +15,7 @@ use nalgebra::Vector3;
 /// local dent of the crown). Without the load the lowest point stays at the
 /// inflated radius within 0.5 mm.
 #[test]
+#[ignore = "slow (17 s): the full suite runs it, cargo test --release --workspace -- --include-ignored"]
 fn a_cable_load_dents_the_tread_and_reaches_the_axle() {
     let settle = |force: f64| {
         let mut h = Harness::new();

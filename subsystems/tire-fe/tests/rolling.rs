@@ -70,6 +70,7 @@ fn kinetic(m: &tailhook_tire_fe::model::Model) -> f64 {
 }
 
 #[test]
+#[ignore = "slow (26 s): the full suite runs it, cargo test --release --workspace -- --include-ignored"]
 fn rolling_at_60_m_s_is_stable_and_spins_up() {
     let duration = 1.0;
     let deflection = 0.045;
