@@ -19,9 +19,11 @@ pub mod harness;
 pub mod import;
 pub mod model_description;
 pub mod nodes;
+pub mod parameter_table;
 mod unit;
 mod variables;
 
+pub use parameter_table::{DeclaredParameters, ParameterTable};
 pub use unit::{InputDerivatives, StepIo, Unit, UnitError, UnitInfo};
 pub use variables::{BooleanRef, IntegerRef, RealRef, StringRef, Values, VariableTable};
 

@@ -1,18 +1,20 @@
 //! The unit's parameters as FMI variables: one table row per field of
 //! [`CableParams`] and of the gear's `ArrestingGearParams` (prefixed
-//! `gear.`), so declaring and reading back cannot drift apart. Units,
-//! defaults and source tags are the fields' doc comments (params.rs here and
-//! in tailhook-arresting-gear).
+//! `gear.`), in the one parameter mechanism every unit uses
+//! ([`ParameterTable`]), so declaring and reading back cannot drift apart.
+//! Units, defaults and source tags are the fields' doc comments (params.rs
+//! here and in tailhook-arresting-gear).
 
 use crate::params::CableParams;
 use tailhook_arresting_gear::ArrestingGearParams;
 use tailhook_arresting_gear::damper::SpringDamper;
+use tailhook_interfaces::ParameterTable;
 
 /// A field accessor: the place of one value in a parameter struct.
-pub type Access<P, T> = fn(&mut P) -> &mut T;
+type Access<P, T> = fn(&mut P) -> &mut T;
 
 /// A Real field: name, unit, description, accessor.
-pub type Field<P> = (&'static str, &'static str, &'static str, Access<P, f64>);
+type Field<P> = (&'static str, &'static str, &'static str, Access<P, f64>);
 
 /// A named field with its unit.
 type Named<P> = (&'static str, &'static str, Access<P, f64>);
@@ -23,8 +25,43 @@ macro_rules! field {
     };
 }
 
+/// Every parameter of the pendant.
+pub fn cable_table() -> ParameterTable<CableParams> {
+    let mut t = ParameterTable::new();
+    for (name, unit, what, field) in cable_fields() {
+        t.real(name, unit, what, field);
+    }
+    t
+}
+
+/// Every parameter of the gear, named `gear.<field>` (dampers
+/// `gear.sheave_damper.<field>`, `gear.anchor_damper.<field>`), Real ones
+/// first, then the counts.
+pub fn gear_table() -> ParameterTable<ArrestingGearParams> {
+    type G = ArrestingGearParams;
+    let mut t = ParameterTable::new();
+    let described = |n: &str| format!("arresting gear {n} (tailhook-arresting-gear params)");
+    for (name, unit, field) in gear_top_fields() {
+        t.real(format!("gear.{name}"), unit, described(name), field);
+    }
+    for (prefix, outer) in [
+        ("sheave_damper", (|p: &mut G| &mut p.sheave_damper) as fn(&mut G) -> &mut SpringDamper),
+        ("anchor_damper", (|p: &mut G| &mut p.anchor_damper) as fn(&mut G) -> &mut SpringDamper),
+    ] {
+        let mut damper = ParameterTable::new();
+        for (name, unit, field) in damper_fields() {
+            damper.real(name, unit, described(&format!("{prefix}.{name}")), field);
+        }
+        t.nest(&format!("gear.{prefix}"), damper, outer);
+    }
+    for (name, field) in gear_integer_fields() {
+        t.count(name, "arresting gear integer parameter", field);
+    }
+    t
+}
+
 /// Every Real parameter of the pendant.
-pub fn cable_fields() -> Vec<Field<CableParams>> {
+fn cable_fields() -> Vec<Field<CableParams>> {
     vec![
         field!("sheave_height", "m", "cable centre height at the deck sheaves", sheave_height),
         field!("element_length", "m", "target element length", element_length),
@@ -80,8 +117,8 @@ pub fn cable_fields() -> Vec<Field<CableParams>> {
     ]
 }
 
-fn damper_fields(prefix: &'static str) -> Vec<(String, &'static str, Access<SpringDamper, f64>)> {
-    let rows: [Named<SpringDamper>; 7] = [
+fn damper_fields() -> [Named<SpringDamper>; 7] {
+    [
         ("mass", "kg", |d| &mut d.mass),
         ("stroke", "m", |d| &mut d.stroke),
         ("preload", "N", |d| &mut d.preload),
@@ -89,22 +126,12 @@ fn damper_fields(prefix: &'static str) -> Vec<(String, &'static str, Access<Spri
         ("damping", "N.s/m", |d| &mut d.damping),
         ("stop_stiffness", "N/m", |d| &mut d.stop_stiffness),
         ("stop_damping", "N.s/m", |d| &mut d.stop_damping),
-    ];
-    rows.into_iter().map(|(n, u, f)| (format!("gear.{prefix}.{n}"), u, f)).collect()
+    ]
 }
 
-/// A gear Real parameter: FMI name, unit, accessor.
-pub struct GearField {
-    pub name: String,
-    pub unit: &'static str,
-    pub get: Box<dyn Fn(&mut ArrestingGearParams) -> &mut f64 + Send + Sync>,
-}
-
-/// Every Real parameter of the gear, named `gear.<field>` (dampers
-/// `gear.sheave_damper.<field>`, `gear.anchor_damper.<field>`).
-pub fn gear_fields() -> Vec<GearField> {
-    type G = ArrestingGearParams;
-    let top: Vec<Named<G>> = vec![
+/// The gear's own Real fields (not the dampers').
+fn gear_top_fields() -> Vec<Named<ArrestingGearParams>> {
+    vec![
         ("half_span", "m", |p| &mut p.half_span),
         ("sheave_friction", "1", |p| &mut p.sheave_friction),
         ("sheave_pin_ratio", "1", |p| &mut p.sheave_pin_ratio),
@@ -133,24 +160,11 @@ pub fn gear_fields() -> Vec<GearField> {
         ("design_runout", "m", |p| &mut p.design_runout),
         ("design_thrust", "N", |p| &mut p.design_thrust),
         ("design_tension_cap", "N", |p| &mut p.design_tension_cap),
-    ];
-    let mut out: Vec<GearField> = top
-        .into_iter()
-        .map(|(n, unit, get)| GearField { name: format!("gear.{n}"), unit, get: Box::new(get) })
-        .collect();
-    for (prefix, outer) in [
-        ("sheave_damper", (|p: &mut G| &mut p.sheave_damper) as fn(&mut G) -> &mut SpringDamper),
-        ("anchor_damper", (|p: &mut G| &mut p.anchor_damper) as fn(&mut G) -> &mut SpringDamper),
-    ] {
-        for (name, unit, inner) in damper_fields(prefix) {
-            out.push(GearField { name, unit, get: Box::new(move |p: &mut G| inner(outer(p))) });
-        }
-    }
-    out
+    ]
 }
 
 /// The gear's integer parameters, named `gear.<field>`.
-pub fn gear_integer_fields() -> Vec<(&'static str, Access<ArrestingGearParams, u32>)> {
+fn gear_integer_fields() -> Vec<(&'static str, Access<ArrestingGearParams, u32>)> {
     vec![
         ("gear.reeving_ratio", |p| &mut p.reeving_ratio),
         ("gear.lead_sheaves", |p| &mut p.lead_sheaves),

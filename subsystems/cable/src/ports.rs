@@ -2,14 +2,14 @@
 //! wheels) and the outputs, and reading the parameters back.
 
 use crate::model::WHEELS;
-use crate::param_table::{Access, GearField, cable_fields, gear_fields, gear_integer_fields};
+use crate::param_table::{cable_table, gear_table};
 use crate::params::CableParams;
 use tailhook_arresting_gear::ArrestingGearParams;
 use tailhook_interfaces::contact_geometry::{
     HEAD_CONTACT_POINT, HEAD_EFFECTIVE_MASS, HeadShapeRefs, ShapeSide, declare_head_shape,
 };
 use tailhook_interfaces::nodes::{NodeLoad, signal};
-use tailhook_interfaces::{BooleanRef, IntegerRef, RealRef, UnitError, Values, VariableTable};
+use tailhook_interfaces::{BooleanRef, DeclaredParameters, RealRef, UnitError, Values, VariableTable};
 
 /// Points along the pendant at which shape and tension are output (the
 /// mesh is finer; these are evenly spaced in node index, both ends included).
@@ -114,9 +114,8 @@ pub struct EnergyPorts {
 }
 
 pub struct CablePorts {
-    pub params: Vec<(RealRef, Access<CableParams, f64>)>,
-    pub gear_params: Vec<(RealRef, GearField)>,
-    pub gear_integers: Vec<(IntegerRef, &'static str, Access<ArrestingGearParams, u32>)>,
+    pub params: DeclaredParameters<CableParams>,
+    pub gear_params: DeclaredParameters<ArrestingGearParams>,
     pub gear_enabled: BooleanRef,
     /// The struck body's capsule chain, read from the `head` node (the hook
     /// publishes it; a scenario without one fixes these inputs).
@@ -279,27 +278,8 @@ fn declare_outputs(t: &mut VariableTable) -> OutputPorts {
 }
 
 pub fn declare(t: &mut VariableTable) -> CablePorts {
-    let mut defaults = CableParams::default();
-    let params = cable_fields()
-        .into_iter()
-        .map(|(name, unit, what, get)| (t.parameter(name, *get(&mut defaults), unit, what), get))
-        .collect();
-    let mut gd = ArrestingGearParams::default();
-    let gear_params = gear_fields()
-        .into_iter()
-        .map(|f| {
-            let start = *(f.get)(&mut gd);
-            let what = format!("arresting gear {} (tailhook-arresting-gear params)", &f.name[5..]);
-            (t.parameter(&f.name, start, f.unit, &what), f)
-        })
-        .collect();
-    let gear_integers = gear_integer_fields()
-        .into_iter()
-        .map(|(name, get)| {
-            let start = *get(&mut gd) as i32;
-            (t.integer_parameter(name, start, "arresting gear integer parameter"), name, get)
-        })
-        .collect();
+    let params = cable_table().declare(t, &CableParams::default());
+    let gear_params = gear_table().declare(t, &ArrestingGearParams::default());
     let gear_enabled =
         t.boolean_parameter("gear_enabled", true, "couple the pendant ends to the MK7-3 gear (false: ends held)");
     let head = t.node_load("head", "hook head frame at the hook point");
@@ -317,7 +297,6 @@ pub fn declare(t: &mut VariableTable) -> CablePorts {
     CablePorts {
         params,
         gear_params,
-        gear_integers,
         gear_enabled,
         geometry,
         head,
@@ -331,16 +310,8 @@ pub fn declare(t: &mut VariableTable) -> CablePorts {
 /// Reads every parameter back.
 pub fn read(p: &CablePorts, v: &Values) -> Result<(CableParams, ArrestingGearParams, bool), UnitError> {
     let mut c = CableParams::default();
-    for (r, get) in &p.params {
-        *get(&mut c) = v.real(*r);
-    }
+    p.params.read(v, &mut c)?;
     let mut g = ArrestingGearParams::default();
-    for (r, f) in &p.gear_params {
-        *(f.get)(&mut g) = v.real(*r);
-    }
-    for (r, name, get) in &p.gear_integers {
-        let x = v.integer(*r);
-        *get(&mut g) = u32::try_from(x).map_err(|_| UnitError::parameter(name, x, "a non-negative integer"))?;
-    }
+    p.gear_params.read(v, &mut g)?;
     Ok((c, g, v.boolean(p.gear_enabled)))
 }

@@ -18,53 +18,15 @@
 //! (which reads the axle kinematics through feedthrough) a unit-level cycle,
 //! spoiling the master's derived Gauss-Seidel order uav -> gear -> tire.
 
-use crate::air_spring::AirSpring;
-use crate::end_stop::EndStops;
-use crate::friction::SealFriction;
 use crate::integrator::{StrutState, advance};
-use crate::orifice::{OilDamping, Orifice};
 use crate::params::GearParams;
 use crate::strut::{Drive, Evaluation, evaluate};
 use nalgebra::{Quaternion, UnitQuaternion, Vector3};
 use serde::{Deserialize, Serialize};
 use tailhook_interfaces::nodes::{NodeLoad, NodeMotion};
-use tailhook_interfaces::{RealRef, StepIo, Unit, UnitError, UnitInfo, Values, VariableTable};
-
-/// Parameter handles, one per [`GearParams`] field.
-#[derive(Debug, Clone)]
-pub struct ParamPorts {
-    axis_body: [RealRef; 3],
-    length_extended: RealRef,
-    stroke_max: RealRef,
-    unsprung_mass: RealRef,
-    piston_area: RealRef,
-    pressure_low0: RealRef,
-    volume_low0: RealRef,
-    pressure_high0: RealRef,
-    volume_high0: RealRef,
-    polytropic_exponent: RealRef,
-    atmospheric_pressure: RealRef,
-    oil_density: RealRef,
-    hydraulic_area: RealRef,
-    orifice_area_compression: RealRef,
-    orifice_area_extension: RealRef,
-    discharge_coefficient_compression: RealRef,
-    discharge_coefficient_extension: RealRef,
-    return_area: RealRef,
-    return_orifice_area_compression: RealRef,
-    return_orifice_area_extension: RealRef,
-    return_discharge_coefficient_compression: RealRef,
-    return_discharge_coefficient_extension: RealRef,
-    friction_coefficient: RealRef,
-    seal_friction: RealRef,
-    friction_velocity: RealRef,
-    stop_stiffness: RealRef,
-    stop_damping: RealRef,
-    initial_stroke: RealRef,
-    initial_stroke_rate: RealRef,
-    gravity: RealRef,
-    max_substep: RealRef,
-}
+use tailhook_interfaces::{
+    DeclaredParameters, ParameterTable, RealRef, StepIo, Unit, UnitError, UnitInfo, Values, VariableTable,
+};
 
 /// Output handles besides the nodes.
 #[derive(Debug, Clone)]
@@ -87,7 +49,7 @@ pub struct OutputPorts {
 
 #[derive(Debug, Clone)]
 pub struct GearPorts {
-    pub params: ParamPorts,
+    pub params: DeclaredParameters<GearParams>,
     pub attach: NodeLoad,
     pub axle: NodeMotion,
     pub outputs: OutputPorts,
@@ -99,154 +61,120 @@ pub struct GearOleo {
     state: StrutState,
 }
 
-fn declare_params(t: &mut VariableTable) -> ParamPorts {
-    let d = GearParams::default();
-    let axes = ["x", "y", "z"];
-    ParamPorts {
-        axis_body: [0, 1, 2].map(|i| {
-            t.parameter(
-                &format!("axis_body[{}]", i + 1),
-                d.axis_body[i],
-                "1",
-                &format!("strut axis in the body frame, unit vector from attach point to axle, {}", axes[i]),
-            )
-        }),
-        length_extended: t.parameter(
-            "length_extended",
-            d.length_extended,
-            "m",
-            "attach point to axle centre at full extension (estimate)",
-        ),
-        stroke_max: t.parameter("stroke_max", d.stops.stroke_max, "m", "total stroke (F/A-18 main gear, 13.12 in)"),
-        unsprung_mass: t.parameter(
-            "unsprung_mass",
-            d.unsprung_mass,
-            "kg",
-            "lower strut, axle, wheel and tire (estimate)",
-        ),
-        piston_area: t.parameter("piston_area", d.air.area, "m2", "air spring piston area (estimate)"),
-        pressure_low0: t.parameter(
-            "pressure_low0",
-            d.air.pressure_low0,
-            "Pa",
-            "low chamber precharge, absolute (150 psig + 1 atm)",
-        ),
-        volume_low0: t.parameter(
-            "volume_low0",
-            d.air.volume_low0,
-            "m3",
-            "low chamber gas volume at full extension (default: puts the stage transition at 0.225 m)",
-        ),
-        pressure_high0: t.parameter(
-            "pressure_high0",
-            d.air.pressure_high0,
-            "Pa",
-            "high chamber precharge, absolute (1265 psig + 1 atm)",
-        ),
-        volume_high0: t.parameter(
-            "volume_high0",
-            d.air.volume_high0,
-            "m3",
-            "high chamber gas volume at precharge (estimate)",
-        ),
-        polytropic_exponent: t.parameter(
-            "polytropic_exponent",
-            d.air.exponent,
+/// Every parameter, in declaration order (the order fixes the value
+/// references); units, defaults and sources are GearParams' doc comments.
+fn parameter_table() -> ParameterTable<GearParams> {
+    let mut t = ParameterTable::new();
+    for (i, axis) in ["x", "y", "z"].into_iter().enumerate() {
+        t.real(
+            format!("axis_body[{}]", i + 1),
             "1",
-            "polytropic exponent of the gas, 1 to 5/3 (estimate; 1.1 slow to 1.35 drop)",
-        ),
-        atmospheric_pressure: t.parameter(
-            "atmospheric_pressure",
-            d.air.atmospheric_pressure,
-            "Pa",
-            "ambient pressure on the piston",
-        ),
-        oil_density: t.parameter("oil_density", d.oil.oil_density, "kg/m3", "hydraulic oil density (MIL-PRF-5606)"),
-        hydraulic_area: t.parameter(
-            "hydraulic_area",
-            d.oil.hydraulic_area,
-            "m2",
-            "oil displacing area of the main chamber (estimate)",
-        ),
-        orifice_area_compression: t.parameter(
-            "orifice_area_compression",
-            d.oil.main.area_compression,
-            "m2",
-            "main orifice area in compression (estimate)",
-        ),
-        orifice_area_extension: t.parameter(
-            "orifice_area_extension",
-            d.oil.main.area_extension,
-            "m2",
-            "main orifice area in extension, smaller: more rebound damping (estimate)",
-        ),
-        discharge_coefficient_compression: t.parameter(
-            "discharge_coefficient_compression",
-            d.oil.main.cd_compression,
-            "1",
-            "main orifice discharge coefficient in compression, (0, 1] (estimate)",
-        ),
-        discharge_coefficient_extension: t.parameter(
-            "discharge_coefficient_extension",
-            d.oil.main.cd_extension,
-            "1",
-            "main orifice discharge coefficient in extension, (0, 1] (estimate)",
-        ),
-        return_area: t.parameter(
-            "return_area",
-            d.oil.return_area,
-            "m2",
-            "return-oil chamber hydraulic area; 0 disables its damping term",
-        ),
-        return_orifice_area_compression: t.parameter(
-            "return_orifice_area_compression",
-            d.oil.return_orifice.area_compression,
-            "m2",
-            "return-oil orifice area in compression",
-        ),
-        return_orifice_area_extension: t.parameter(
-            "return_orifice_area_extension",
-            d.oil.return_orifice.area_extension,
-            "m2",
-            "return-oil orifice area in extension",
-        ),
-        return_discharge_coefficient_compression: t.parameter(
-            "return_discharge_coefficient_compression",
-            d.oil.return_orifice.cd_compression,
-            "1",
-            "return-oil orifice discharge coefficient in compression, (0, 1]",
-        ),
-        return_discharge_coefficient_extension: t.parameter(
-            "return_discharge_coefficient_extension",
-            d.oil.return_orifice.cd_extension,
-            "1",
-            "return-oil orifice discharge coefficient in extension, (0, 1]",
-        ),
-        friction_coefficient: t.parameter(
-            "friction_coefficient",
-            d.friction.coefficient,
-            "1",
-            "bearing friction coefficient on the lateral load",
-        ),
-        seal_friction: t.parameter("seal_friction", d.friction.seal_force, "N", "seal preload friction force"),
-        friction_velocity: t.parameter(
-            "friction_velocity",
-            d.friction.velocity,
-            "m/s",
-            "stroke rate over which the friction's sign change is smoothed (tanh)",
-        ),
-        stop_stiffness: t.parameter("stop_stiffness", d.stops.stiffness, "N/m", "end stop penalty stiffness"),
-        stop_damping: t.parameter("stop_damping", d.stops.damping, "N.s/m", "end stop penalty damping"),
-        initial_stroke: t.parameter("initial_stroke", d.initial_stroke, "m", "stroke at initialization"),
-        initial_stroke_rate: t.parameter(
-            "initial_stroke_rate",
-            d.initial_stroke_rate,
-            "m/s",
-            "stroke rate at initialization",
-        ),
-        gravity: t.parameter("gravity", d.gravity, "m/s2", "gravitational acceleration (acts along deck -z)"),
-        max_substep: t.parameter("max_substep", d.max_substep, "s", "largest integrator sub-step"),
+            format!("strut axis in the body frame, unit vector from attach point to axle, {axis}"),
+            move |p: &mut GearParams| &mut p.axis_body[i],
+        );
     }
+    t.real("length_extended", "m", "attach point to axle centre at full extension (estimate)", |p: &mut GearParams| {
+        &mut p.length_extended
+    });
+    t.real("stroke_max", "m", "total stroke (F/A-18 main gear, 13.12 in)", |p: &mut GearParams| {
+        &mut p.stops.stroke_max
+    });
+    t.real("unsprung_mass", "kg", "lower strut, axle, wheel and tire (estimate)", |p: &mut GearParams| {
+        &mut p.unsprung_mass
+    });
+    t.real("piston_area", "m2", "air spring piston area (estimate)", |p: &mut GearParams| &mut p.air.area);
+    t.real("pressure_low0", "Pa", "low chamber precharge, absolute (150 psig + 1 atm)", |p: &mut GearParams| {
+        &mut p.air.pressure_low0
+    });
+    t.real(
+        "volume_low0",
+        "m3",
+        "low chamber gas volume at full extension (default: puts the stage transition at 0.225 m)",
+        |p: &mut GearParams| &mut p.air.volume_low0,
+    );
+    t.real("pressure_high0", "Pa", "high chamber precharge, absolute (1265 psig + 1 atm)", |p: &mut GearParams| {
+        &mut p.air.pressure_high0
+    });
+    t.real("volume_high0", "m3", "high chamber gas volume at precharge (estimate)", |p: &mut GearParams| {
+        &mut p.air.volume_high0
+    });
+    t.real(
+        "polytropic_exponent",
+        "1",
+        "polytropic exponent of the gas, 1 to 5/3 (estimate; 1.1 slow to 1.35 drop)",
+        |p: &mut GearParams| &mut p.air.exponent,
+    );
+    t.real("atmospheric_pressure", "Pa", "ambient pressure on the piston", |p: &mut GearParams| {
+        &mut p.air.atmospheric_pressure
+    });
+    t.real("oil_density", "kg/m3", "hydraulic oil density (MIL-PRF-5606)", |p: &mut GearParams| &mut p.oil.oil_density);
+    t.real("hydraulic_area", "m2", "oil displacing area of the main chamber (estimate)", |p: &mut GearParams| {
+        &mut p.oil.hydraulic_area
+    });
+    t.real("orifice_area_compression", "m2", "main orifice area in compression (estimate)", |p: &mut GearParams| {
+        &mut p.oil.main.area_compression
+    });
+    t.real(
+        "orifice_area_extension",
+        "m2",
+        "main orifice area in extension, smaller: more rebound damping (estimate)",
+        |p: &mut GearParams| &mut p.oil.main.area_extension,
+    );
+    t.real(
+        "discharge_coefficient_compression",
+        "1",
+        "main orifice discharge coefficient in compression, (0, 1] (estimate)",
+        |p: &mut GearParams| &mut p.oil.main.cd_compression,
+    );
+    t.real(
+        "discharge_coefficient_extension",
+        "1",
+        "main orifice discharge coefficient in extension, (0, 1] (estimate)",
+        |p: &mut GearParams| &mut p.oil.main.cd_extension,
+    );
+    t.real(
+        "return_area",
+        "m2",
+        "return-oil chamber hydraulic area; 0 disables its damping term",
+        |p: &mut GearParams| &mut p.oil.return_area,
+    );
+    t.real("return_orifice_area_compression", "m2", "return-oil orifice area in compression", |p: &mut GearParams| {
+        &mut p.oil.return_orifice.area_compression
+    });
+    t.real("return_orifice_area_extension", "m2", "return-oil orifice area in extension", |p: &mut GearParams| {
+        &mut p.oil.return_orifice.area_extension
+    });
+    t.real(
+        "return_discharge_coefficient_compression",
+        "1",
+        "return-oil orifice discharge coefficient in compression, (0, 1]",
+        |p: &mut GearParams| &mut p.oil.return_orifice.cd_compression,
+    );
+    t.real(
+        "return_discharge_coefficient_extension",
+        "1",
+        "return-oil orifice discharge coefficient in extension, (0, 1]",
+        |p: &mut GearParams| &mut p.oil.return_orifice.cd_extension,
+    );
+    t.real("friction_coefficient", "1", "bearing friction coefficient on the lateral load", |p: &mut GearParams| {
+        &mut p.friction.coefficient
+    });
+    t.real("seal_friction", "N", "seal preload friction force", |p: &mut GearParams| &mut p.friction.seal_force);
+    t.real(
+        "friction_velocity",
+        "m/s",
+        "stroke rate over which the friction's sign change is smoothed (tanh)",
+        |p: &mut GearParams| &mut p.friction.velocity,
+    );
+    t.real("stop_stiffness", "N/m", "end stop penalty stiffness", |p: &mut GearParams| &mut p.stops.stiffness);
+    t.real("stop_damping", "N.s/m", "end stop penalty damping", |p: &mut GearParams| &mut p.stops.damping);
+    t.real("initial_stroke", "m", "stroke at initialization", |p: &mut GearParams| &mut p.initial_stroke);
+    t.real("initial_stroke_rate", "m/s", "stroke rate at initialization", |p: &mut GearParams| {
+        &mut p.initial_stroke_rate
+    });
+    t.real("gravity", "m/s2", "gravitational acceleration (acts along deck -z)", |p: &mut GearParams| &mut p.gravity);
+    t.real("max_substep", "s", "largest integrator sub-step", |p: &mut GearParams| &mut p.max_substep);
+    t
 }
 
 fn declare_outputs(t: &mut VariableTable) -> OutputPorts {
@@ -269,51 +197,6 @@ fn declare_outputs(t: &mut VariableTable) -> OutputPorts {
         air_spring_energy: t.output("air_spring_energy", "J", "work stored in the air spring since full extension"),
         stop_spring_energy: t.output("stop_spring_energy", "J", "elastic energy stored in the end stops"),
         unsprung_kinetic_energy: t.output("unsprung_kinetic_energy", "J", "kinetic energy of the unsprung mass"),
-    }
-}
-
-fn read_params(p: &ParamPorts, v: &Values) -> GearParams {
-    let r = |x: RealRef| v.real(x);
-    GearParams {
-        axis_body: v.vec3(&p.axis_body),
-        length_extended: r(p.length_extended),
-        unsprung_mass: r(p.unsprung_mass),
-        air: AirSpring {
-            area: r(p.piston_area),
-            pressure_low0: r(p.pressure_low0),
-            volume_low0: r(p.volume_low0),
-            pressure_high0: r(p.pressure_high0),
-            volume_high0: r(p.volume_high0),
-            exponent: r(p.polytropic_exponent),
-            atmospheric_pressure: r(p.atmospheric_pressure),
-        },
-        oil: OilDamping {
-            oil_density: r(p.oil_density),
-            hydraulic_area: r(p.hydraulic_area),
-            main: Orifice {
-                area_compression: r(p.orifice_area_compression),
-                area_extension: r(p.orifice_area_extension),
-                cd_compression: r(p.discharge_coefficient_compression),
-                cd_extension: r(p.discharge_coefficient_extension),
-            },
-            return_area: r(p.return_area),
-            return_orifice: Orifice {
-                area_compression: r(p.return_orifice_area_compression),
-                area_extension: r(p.return_orifice_area_extension),
-                cd_compression: r(p.return_discharge_coefficient_compression),
-                cd_extension: r(p.return_discharge_coefficient_extension),
-            },
-        },
-        friction: SealFriction {
-            coefficient: r(p.friction_coefficient),
-            seal_force: r(p.seal_friction),
-            velocity: r(p.friction_velocity),
-        },
-        stops: EndStops { stroke_max: r(p.stroke_max), stiffness: r(p.stop_stiffness), damping: r(p.stop_damping) },
-        initial_stroke: r(p.initial_stroke),
-        initial_stroke_rate: r(p.initial_stroke_rate),
-        gravity: r(p.gravity),
-        max_substep: r(p.max_substep),
     }
 }
 
@@ -428,7 +311,7 @@ impl Unit for GearOleo {
     };
 
     fn declare(t: &mut VariableTable) -> GearPorts {
-        let params = declare_params(t);
+        let params = parameter_table().declare(t, &GearParams::default());
         let attach = t.node_load("attach", "UAV hardpoint the gear is attached to");
         let axle = t.node_motion("axle", "wheel axle centre");
         t.kinematics_feedthrough(&attach, &axle);
@@ -437,7 +320,9 @@ impl Unit for GearOleo {
     }
 
     fn initialize(p: &GearPorts, values: &mut Values, _t0: f64) -> Result<Self, UnitError> {
-        let params = read_params(&p.params, values).validated()?;
+        let mut params = GearParams::default();
+        p.params.read(values, &mut params)?;
+        let params = params.validated()?;
         let state =
             StrutState { stroke: params.initial_stroke, stroke_rate: params.initial_stroke_rate, dissipated: 0.0 };
         let unit = Self { params, state };
