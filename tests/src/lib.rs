@@ -80,9 +80,24 @@ pub fn tailhook_binary() -> PathBuf {
     profile_dir().join(format!("tailhook{}", std::env::consts::EXE_SUFFIX))
 }
 
-/// Every unit plugin this tree builds (its FMU wrapper crates).
-pub const UNIT_PLUGINS: [&str; 6] =
-    ["twomass-left", "twomass-right", "twomass-monolithic", "kinematic-driver", "fault-unit", "spring-anchor"];
+/// Every unit plugin this tree builds: the folders of its FMU wrapper
+/// crates (`subsystems/<crate>/fmu/<plugin>`), sorted, read from the tree
+/// so that a new unit is covered without being listed (issue 18: a
+/// hand-kept list covered the six test units and none of the physics).
+pub fn unit_plugins() -> Vec<String> {
+    let mut plugins = Vec::new();
+    let subsystems = workspace_root().join("subsystems");
+    for crate_dir in std::fs::read_dir(&subsystems).expect("subsystems/ is readable").flatten() {
+        let Ok(fmus) = std::fs::read_dir(crate_dir.path().join("fmu")) else { continue };
+        for fmu in fmus.flatten() {
+            if fmu.path().join("Cargo.toml").is_file() {
+                plugins.push(fmu.file_name().to_string_lossy().into_owned());
+            }
+        }
+    }
+    plugins.sort();
+    plugins
+}
 
 /// A Python interpreter with FMPy: `$TAILHOOK_FMPY_PYTHON`, else a virtualenv
 /// under `target/fmpy-venv`, created on first use with `pip install fmpy`.

@@ -5,7 +5,7 @@
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
-use tailhook_tests::{UNIT_PLUGINS, fmpy_python, run_text, tailhook_binary};
+use tailhook_tests::{fmpy_python, run_text, tailhook_binary, unit_plugins};
 
 fn export(unit: &str, dir: &Path) -> PathBuf {
     let out = dir.join(format!("{unit}.fmu"));
@@ -37,7 +37,9 @@ for path in sys.argv[1:]:
 #[test]
 fn fmpy_validates_every_exported_unit_without_problems() {
     let d = tempfile::tempdir().unwrap();
-    let files: Vec<PathBuf> = UNIT_PLUGINS.iter().map(|u| export(u, d.path())).collect();
+    let plugins = unit_plugins();
+    assert!(plugins.len() >= 17, "found only {plugins:?}");
+    let files: Vec<PathBuf> = plugins.iter().map(|u| export(u, d.path())).collect();
     let refs: Vec<&Path> = files.iter().map(PathBuf::as_path).collect();
     let problems = python(VALIDATE, &refs);
     assert!(problems.trim().is_empty(), "FMPy found problems:\n{problems}");
