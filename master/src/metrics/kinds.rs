@@ -89,6 +89,16 @@ const THRESHOLD: Number = Number::Required(Bound::Any);
 const WINDOW: Number = Number::Required(Bound::Positive);
 const SCALE: Number = Number::Optional(Bound::Finite, 1.0);
 
+/// The largest value (or its time) within a window after a trigger,
+/// optionally of a moving mean.
+const MAX_WITHIN: Takes = Takes {
+    threshold: THRESHOLD,
+    when: When::One,
+    window: WINDOW,
+    average: Number::Optional(Bound::NonNegative, 0.0),
+    ..NOTHING
+};
+
 /// Every kind with its scenario name and what it takes.
 pub(super) const KINDS: &[(MetricKind, &str, Takes)] = &[
     (MetricKind::Final, "final", Takes { at_metric: true, ..NOTHING }),
@@ -107,28 +117,8 @@ pub(super) const KINDS: &[(MetricKind, &str, Takes)] = &[
     (MetricKind::IntervalChanges, "interval-changes", Takes { threshold: THRESHOLD, when: When::One, ..NOTHING }),
     (MetricKind::IntervalMaxima, "interval-maxima", Takes { threshold: THRESHOLD, when: When::One, ..NOTHING }),
     (MetricKind::Label, "label", Takes { labels: true, at_metric: true, ..NOTHING }),
-    (
-        MetricKind::MaxWithin,
-        "max-within",
-        Takes {
-            threshold: THRESHOLD,
-            when: When::One,
-            window: WINDOW,
-            average: Number::Optional(Bound::NonNegative, 0.0),
-            ..NOTHING
-        },
-    ),
-    (
-        MetricKind::TimeOfMaxWithin,
-        "time-of-max-within",
-        Takes {
-            threshold: THRESHOLD,
-            when: When::One,
-            window: WINDOW,
-            average: Number::Optional(Bound::NonNegative, 0.0),
-            ..NOTHING
-        },
-    ),
+    (MetricKind::MaxWithin, "max-within", MAX_WITHIN),
+    (MetricKind::TimeOfMaxWithin, "time-of-max-within", MAX_WITHIN),
     (MetricKind::MeanWithin, "mean-within", Takes { threshold: THRESHOLD, when: When::One, window: WINDOW, ..NOTHING }),
     (MetricKind::MaxDropRate, "max-drop-rate", Takes { window: WINDOW, scale: SCALE, ..NOTHING }),
     (
