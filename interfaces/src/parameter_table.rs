@@ -108,7 +108,7 @@ impl<P: 'static> ParameterTable<P> {
     }
 
     /// Every row of `inner` (the table of a struct nested in P), its name
-    /// prefixed `prefix.`, reached through `outer`.
+    /// prefixed `prefix.` (none for an empty prefix), reached through `outer`.
     pub fn nest<Q: 'static>(
         &mut self,
         prefix: &str,
@@ -122,12 +122,8 @@ impl<P: 'static> ParameterTable<P> {
                 Slot::Real(f) => Slot::Real(access(move |p: &mut P| f(outer(p)))),
                 Slot::Count(f) => Slot::Count(access(move |p: &mut P| f(outer(p)))),
             };
-            self.rows.push(Row {
-                name: format!("{prefix}.{}", row.name),
-                unit: row.unit,
-                description: row.description,
-                slot,
-            });
+            let name = if prefix.is_empty() { row.name } else { format!("{prefix}.{}", row.name) };
+            self.rows.push(Row { name, unit: row.unit, description: row.description, slot });
         }
         self
     }

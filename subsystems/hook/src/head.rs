@@ -5,8 +5,8 @@
 //! cable's contact uses exactly this shape: `--set hook.head_capsule[1].b[3]=...`
 //! moves the hook's stress regions and the cable's contact together.
 
+use tailhook_interfaces::ParameterTable;
 use tailhook_interfaces::contact_geometry::{Capsule, HEAD_CAPSULE_COUNT, HeadGeometry};
-use tailhook_interfaces::{RealRef, Values, VariableTable};
 
 /// Hook regions, one per capsule, from the hook point towards the pivot.
 pub const HEAD_REGIONS: [&str; HEAD_CAPSULE_COUNT] = ["head", "groove", "head-shank junction", "shank"];
@@ -41,53 +41,36 @@ pub fn capsule_name(k: usize) -> String {
     format!("head_capsule[{k}] ({})", HEAD_REGIONS[k - 1])
 }
 
-/// Parameter handles of the head's capsule chain.
-#[derive(Debug, Clone, Copy)]
-pub struct HeadParamRefs {
-    a: [[RealRef; 3]; HEAD_CAPSULE_COUNT],
-    b: [[RealRef; 3]; HEAD_CAPSULE_COUNT],
-    radius: [RealRef; HEAD_CAPSULE_COUNT],
-}
-
-/// Declares `head_capsule[k].a[i]`, `head_capsule[k].b[i]` and
-/// `head_capsule[k].radius` (k = 1..4, i = 1..3), defaults [`default_head`].
-pub fn declare_head_parameters(t: &mut VariableTable) -> HeadParamRefs {
-    let d = default_head();
+/// The chain's parameters `head_capsule[k].a[i]`, `head_capsule[k].b[i]`
+/// and `head_capsule[k].radius` (k = 1..4, i = 1..3): every capsule's end
+/// a, then every end b, then the radii.
+pub fn head_table() -> ParameterTable<HeadGeometry> {
+    let mut t = ParameterTable::new();
     let axes = ["x", "y", "z"];
-    let end = |t: &mut VariableTable, k: usize, which: &str, x: [f64; 3]| {
-        [0, 1, 2].map(|i| {
-            t.parameter(
-                &format!("head_capsule[{}].{which}[{}]", k + 1, i + 1),
-                x[i],
-                "m",
-                &format!("hook head capsule {} ({}) end {which}, head frame {}", k + 1, HEAD_REGIONS[k], axes[i]),
-            )
-        })
-    };
-    let c = &d.capsules;
-    HeadParamRefs {
-        a: std::array::from_fn(|k| end(t, k, "a", c[k].a)),
-        b: std::array::from_fn(|k| end(t, k, "b", c[k].b)),
-        radius: std::array::from_fn(|k| {
-            t.parameter(
-                &format!("head_capsule[{}].radius", k + 1),
-                c[k].radius,
-                "m",
-                &format!("hook head capsule {} ({}) radius", k + 1, HEAD_REGIONS[k]),
-            )
-        }),
+    for (which, end) in [("a", 0usize), ("b", 1)] {
+        for (k, region) in HEAD_REGIONS.into_iter().enumerate() {
+            for (i, axis) in axes.into_iter().enumerate() {
+                t.real(
+                    format!("head_capsule[{}].{which}[{}]", k + 1, i + 1),
+                    "m",
+                    format!("hook head capsule {} ({region}) end {which}, head frame {axis}", k + 1),
+                    move |h: &mut HeadGeometry| {
+                        let c = &mut h.capsules[k];
+                        if end == 0 { &mut c.a[i] } else { &mut c.b[i] }
+                    },
+                );
+            }
+        }
     }
-}
-
-/// Reads the chain back from the hook's parameter values.
-pub fn read_head_parameters(r: &HeadParamRefs, v: &Values) -> HeadGeometry {
-    HeadGeometry {
-        capsules: std::array::from_fn(|k| Capsule {
-            a: v.vec3(&r.a[k]),
-            b: v.vec3(&r.b[k]),
-            radius: v.real(r.radius[k]),
-        }),
+    for (k, region) in HEAD_REGIONS.into_iter().enumerate() {
+        t.real(
+            format!("head_capsule[{}].radius", k + 1),
+            "m",
+            format!("hook head capsule {} ({region}) radius", k + 1),
+            move |h: &mut HeadGeometry| &mut h.capsules[k].radius,
+        );
     }
+    t
 }
 
 #[cfg(test)]
@@ -96,14 +79,19 @@ mod tests {
 
     #[test]
     fn declared_names_read_back_the_values_set() {
-        let mut t = VariableTable::new();
-        let refs = declare_head_parameters(&mut t);
+        let mut t = tailhook_interfaces::VariableTable::new();
+        let declared = head_table().declare(&mut t, &default_head());
         let mut v = t.start_values();
-        assert_eq!(read_head_parameters(&refs, &v), default_head());
+        let mut read =
+            HeadGeometry { capsules: [Capsule { a: [0.0; 3], b: [0.0; 3], radius: 0.0 }; HEAD_CAPSULE_COUNT] };
+        declared.read(&v, &mut read).unwrap();
+        assert_eq!(read, default_head());
         let radius = t.variables().iter().find(|s| s.name == "head_capsule[2].radius").expect("declared");
         assert_eq!(radius.unit.as_deref(), Some("m"));
-        v.set_real(refs.radius[1], 0.05);
-        assert_eq!(read_head_parameters(&refs, &v).capsules[1].radius, 0.05);
+        v.set_real(declared.real_ref("head_capsule[2].radius").unwrap(), 0.05);
+        declared.read(&v, &mut read).unwrap();
+        assert_eq!(read.capsules[1].radius, 0.05);
+        assert_eq!(read.capsules[2].b[2], default_head().capsules[2].b[2]);
     }
 
     #[test]

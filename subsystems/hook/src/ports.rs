@@ -7,69 +7,20 @@
 //! `max_substep` are parameters of `hook-rigid` only: `hook-fe` computes the
 //! first four from its mesh and reports them as outputs.
 
-use crate::damper::HoldDownDamper;
-use crate::head::{HeadParamRefs, declare_head_parameters, read_head_parameters};
+use crate::head::head_table;
 use crate::params::HookParams;
 use crate::regions::STRESS_STATIONS;
 use tailhook_interfaces::contact_geometry::{
     HEAD_CONTACT_POINT, HEAD_EFFECTIVE_MASS, HeadGeometry, HeadShapeRefs, ShapeSide, declare_head_shape,
 };
 use tailhook_interfaces::nodes::{NodeLoad, NodeMotion};
-use tailhook_interfaces::{RealRef, Values, VariableTable};
+use tailhook_interfaces::{DeclaredParameters, ParameterTable, RealRef, Values, VariableTable};
 
 /// Which hook unit declares the variables.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Level {
     Rigid,
     Fe,
-}
-
-/// Parameter handles, one per [`HookParams`] field.
-#[derive(Debug, Clone)]
-pub struct ParamPorts {
-    length: RealRef,
-    mass: Option<RealRef>,
-    cg_distance: Option<RealRef>,
-    inertia_pitch: Option<RealRef>,
-    inertia_yaw: Option<RealRef>,
-    tip_radius: RealRef,
-    theta_min: RealRef,
-    theta_max: RealRef,
-    psi_max: RealRef,
-    stop_stiffness: RealRef,
-    stop_damping: RealRef,
-    lateral_stiffness: RealRef,
-    lateral_damping: RealRef,
-    damper_attach_body: [RealRef; 3],
-    damper_attach_distance: RealRef,
-    damper_attach_offset: RealRef,
-    damper_theta_0: RealRef,
-    damper_area: RealRef,
-    damper_precharge_pressure: RealRef,
-    damper_gas_volume: RealRef,
-    damper_exponent: RealRef,
-    damper_atmospheric_pressure: RealRef,
-    damper_damping_compression: RealRef,
-    damper_damping_extension: RealRef,
-    damper_relief_pressure: RealRef,
-    contact_stiffness: RealRef,
-    restitution: RealRef,
-    friction: RealRef,
-    deck_height: RealRef,
-    deck_velocity: [RealRef; 3],
-    section_outer_diameter: RealRef,
-    section_wall_thickness: RealRef,
-    youngs_modulus: RealRef,
-    poisson_ratio: RealRef,
-    gravity: RealRef,
-    initial_theta: RealRef,
-    initial_theta_rate: RealRef,
-    initial_psi: RealRef,
-    initial_psi_rate: RealRef,
-    max_substep: Option<RealRef>,
-    stress_mode_frequency: Option<RealRef>,
-    stress_mode_damping: Option<RealRef>,
-    pub geometry: HeadParamRefs,
 }
 
 /// Output handles besides the nodes.
@@ -108,7 +59,7 @@ pub struct OutputPorts {
 
 #[derive(Debug, Clone)]
 pub struct HookPorts {
-    pub params: ParamPorts,
+    pub params: DeclaredParameters<HookParams>,
     pub pivot: NodeLoad,
     pub head: NodeMotion,
     /// Where the cable's load acts, head frame, m (`head.contact_point[1..3]`).
@@ -123,7 +74,7 @@ impl HookPorts {
     /// Parameters, nodes and outputs common to both levels; the caller adds
     /// its own parameters and outputs.
     pub fn declare(t: &mut VariableTable, level: Level) -> Self {
-        let params = declare_params(t, level);
+        let params = parameter_table(level).declare(t, &declared_defaults());
         let pivot = t.node_load("pivot", "hook pivot on the fuselage assembly");
         let head = t.node_motion("head", "hook head frame at the hook point");
         let axes = ["x", "y", "z"];
@@ -151,151 +102,149 @@ impl HookPorts {
     }
 }
 
-fn vec3_param(t: &mut VariableTable, name: &str, x: [f64; 3], unit: &str, what: &str) -> [RealRef; 3] {
-    let axes = ["x", "y", "z"];
-    [0, 1, 2].map(|i| t.parameter(&format!("{name}[{}]", i + 1), x[i], unit, &format!("{what}, {}", axes[i])))
-}
-
-fn declare_params(t: &mut VariableTable, level: Level) -> ParamPorts {
-    let d = HookParams::default();
-    let m = d.damper;
-    let rigid = |t: &mut VariableTable, name: &str, x: f64, unit: &str, what: &str| {
-        (level == Level::Rigid).then(|| t.parameter(name, x, unit, what))
-    };
-    ParamPorts {
-        length: t.parameter("length", d.length, "m", "pivot to hook point along the shank (estimate)"),
-        mass: rigid(t, "mass", d.mass, "kg", "hook mass (estimate)"),
-        cg_distance: rigid(t, "cg_distance", 0.0, "m", "pivot to centre of mass along the shank; 0: length / 2"),
-        inertia_pitch: rigid(
-            t,
+/// Every parameter in declaration order (the order fixes the value
+/// references); `rigid` adds the ones only hook-rigid takes (hook-fe has
+/// them from its mesh). Units, defaults and sources are HookParams' doc
+/// comments.
+fn parameter_table(level: Level) -> ParameterTable<HookParams> {
+    let rigid = level == Level::Rigid;
+    let mut t = ParameterTable::new();
+    t.real("length", "m", "pivot to hook point along the shank (estimate)", |p: &mut HookParams| &mut p.length);
+    if rigid {
+        t.real("mass", "kg", "hook mass (estimate)", |p: &mut HookParams| &mut p.mass);
+    }
+    if rigid {
+        t.real("cg_distance", "m", "pivot to centre of mass along the shank; 0: length / 2", |p: &mut HookParams| {
+            &mut p.cg_distance
+        });
+    }
+    if rigid {
+        t.real(
             "inertia_pitch",
-            0.0,
             "kg.m2",
             "moment of inertia about the pivot, pitch; 0: mass length^2 / 3 (slender rod)",
-        ),
-        inertia_yaw: rigid(
-            t,
+            |p: &mut HookParams| &mut p.inertia_pitch,
+        );
+    }
+    if rigid {
+        t.real(
             "inertia_yaw",
-            0.0,
             "kg.m2",
             "moment of inertia about the pivot, lateral yaw; 0: mass length^2 / 3",
-        ),
-        tip_radius: t.parameter("tip_radius", d.tip_radius, "m", "hook point sphere radius"),
-        theta_min: t.parameter("theta_min", d.theta_min, "rad", "pitch up stop (0: shank straight aft)"),
-        theta_max: t.parameter("theta_max", d.theta_max, "rad", "pitch down stop"),
-        psi_max: t.parameter("psi_max", d.psi_max, "rad", "lateral yaw stop, either side"),
-        stop_stiffness: t.parameter("stop_stiffness", d.stop_stiffness, "N.m/rad", "joint stop penalty stiffness"),
-        stop_damping: t.parameter("stop_damping", d.stop_damping, "N.m.s/rad", "joint stop penalty damping"),
-        lateral_stiffness: t.parameter(
-            "lateral_stiffness",
-            d.lateral_stiffness,
-            "N.m/rad",
-            "lateral centring spring k_psi",
-        ),
-        lateral_damping: t.parameter("lateral_damping", d.lateral_damping, "N.m.s/rad", "lateral damper c_psi"),
-        damper_attach_body: vec3_param(
-            t,
-            "damper_attach_body",
-            m.attach_body,
+            |p: &mut HookParams| &mut p.inertia_yaw,
+        );
+    }
+    t.real("tip_radius", "m", "hook point sphere radius", |p: &mut HookParams| &mut p.tip_radius);
+    t.real("theta_min", "rad", "pitch up stop (0: shank straight aft)", |p: &mut HookParams| &mut p.theta_min);
+    t.real("theta_max", "rad", "pitch down stop", |p: &mut HookParams| &mut p.theta_max);
+    t.real("psi_max", "rad", "lateral yaw stop, either side", |p: &mut HookParams| &mut p.psi_max);
+    t.real("stop_stiffness", "N.m/rad", "joint stop penalty stiffness", |p: &mut HookParams| &mut p.stop_stiffness);
+    t.real("stop_damping", "N.m.s/rad", "joint stop penalty damping", |p: &mut HookParams| &mut p.stop_damping);
+    t.real("lateral_stiffness", "N.m/rad", "lateral centring spring k_psi", |p: &mut HookParams| {
+        &mut p.lateral_stiffness
+    });
+    t.real("lateral_damping", "N.m.s/rad", "lateral damper c_psi", |p: &mut HookParams| &mut p.lateral_damping);
+    for (i, axis) in ["x", "y", "z"].into_iter().enumerate() {
+        t.real(
+            format!("{}[{}]", "damper_attach_body", i + 1),
             "m",
-            "hold-down damper fuselage attachment from the pivot, body frame",
-        ),
-        damper_attach_distance: t.parameter(
-            "damper_attach_distance",
-            m.attach_distance,
-            "m",
-            "hold-down damper hook attachment along the shank",
-        ),
-        damper_attach_offset: t.parameter(
-            "damper_attach_offset",
-            m.attach_offset,
-            "m",
-            "hold-down damper hook attachment offset along hook z",
-        ),
-        damper_theta_0: t.parameter(
-            "damper_theta_0",
-            m.theta_0,
-            "rad",
-            "pitch at which the damper compression is zero",
-        ),
-        damper_area: t.parameter("damper_area", m.area, "m2", "hold-down damper piston area; 0 removes the damper"),
-        damper_precharge_pressure: t.parameter(
-            "damper_precharge_pressure",
-            m.precharge_pressure,
-            "Pa",
-            "gas precharge at zero compression, absolute",
-        ),
-        damper_gas_volume: t.parameter("damper_gas_volume", m.gas_volume, "m3", "gas volume at zero compression"),
-        damper_exponent: t.parameter("damper_exponent", m.exponent, "1", "polytropic exponent"),
-        damper_atmospheric_pressure: t.parameter(
-            "damper_atmospheric_pressure",
-            m.atmospheric_pressure,
-            "Pa",
-            "ambient pressure",
-        ),
-        damper_damping_compression: t.parameter(
-            "damper_damping_compression",
-            m.damping_compression,
-            "kg/m",
-            "orifice coefficient in compression, N.s2/m2 (= kg/m)",
-        ),
-        damper_damping_extension: t.parameter(
-            "damper_damping_extension",
-            m.damping_extension,
-            "kg/m",
-            "orifice coefficient in extension, N.s2/m2 (= kg/m)",
-        ),
-        damper_relief_pressure: t.parameter(
-            "damper_relief_pressure",
-            m.relief_pressure,
-            "Pa",
-            "relief valve setting: largest orifice pressure drop (0: no relief valve)",
-        ),
-        contact_stiffness: t.parameter("contact_stiffness", d.contact_stiffness, "N/m", "hook-deck penalty stiffness"),
-        restitution: t.parameter("restitution", d.restitution, "1", "hook-deck coefficient of restitution"),
-        friction: t.parameter("friction", d.friction, "1", "hook-deck friction coefficient"),
-        deck_height: t.parameter("deck_height", d.deck_height, "m", "deck plane height at t = 0"),
-        deck_velocity: vec3_param(t, "deck_velocity", d.deck_velocity, "m/s", "deck velocity"),
-        section_outer_diameter: t.parameter(
-            "section_outer_diameter",
-            d.section_outer_diameter,
-            "m",
-            "shank tube outer diameter",
-        ),
-        section_wall_thickness: t.parameter(
-            "section_wall_thickness",
-            d.section_wall_thickness,
-            "m",
-            "shank tube wall thickness",
-        ),
-        youngs_modulus: t.parameter("youngs_modulus", d.youngs_modulus, "Pa", "shank Young's modulus (steel)"),
-        poisson_ratio: t.parameter("poisson_ratio", d.poisson_ratio, "1", "shank Poisson's ratio (steel)"),
-        gravity: t.parameter("gravity", d.gravity, "m/s2", "gravitational acceleration (along deck -z)"),
-        initial_theta: t.parameter("initial_theta", d.initial_theta, "rad", "pitch at initialization"),
-        initial_theta_rate: t.parameter(
-            "initial_theta_rate",
-            d.initial_theta_rate,
-            "rad/s",
-            "pitch rate at initialization",
-        ),
-        initial_psi: t.parameter("initial_psi", d.initial_psi, "rad", "lateral yaw at initialization"),
-        initial_psi_rate: t.parameter(
-            "initial_psi_rate",
-            d.initial_psi_rate,
-            "rad/s",
-            "lateral yaw rate at initialization",
-        ),
-        max_substep: rigid(t, "max_substep", d.max_substep, "s", "largest RK4 sub-step"),
-        stress_mode_frequency: rigid(
-            t,
+            format!("{}, {axis}", "hold-down damper fuselage attachment from the pivot, body frame"),
+            move |p: &mut HookParams| &mut p.damper.attach_body[i],
+        );
+    }
+    t.real("damper_attach_distance", "m", "hold-down damper hook attachment along the shank", |p: &mut HookParams| {
+        &mut p.damper.attach_distance
+    });
+    t.real(
+        "damper_attach_offset",
+        "m",
+        "hold-down damper hook attachment offset along hook z",
+        |p: &mut HookParams| &mut p.damper.attach_offset,
+    );
+    t.real("damper_theta_0", "rad", "pitch at which the damper compression is zero", |p: &mut HookParams| {
+        &mut p.damper.theta_0
+    });
+    t.real("damper_area", "m2", "hold-down damper piston area; 0 removes the damper", |p: &mut HookParams| {
+        &mut p.damper.area
+    });
+    t.real("damper_precharge_pressure", "Pa", "gas precharge at zero compression, absolute", |p: &mut HookParams| {
+        &mut p.damper.precharge_pressure
+    });
+    t.real("damper_gas_volume", "m3", "gas volume at zero compression", |p: &mut HookParams| &mut p.damper.gas_volume);
+    t.real("damper_exponent", "1", "polytropic exponent", |p: &mut HookParams| &mut p.damper.exponent);
+    t.real("damper_atmospheric_pressure", "Pa", "ambient pressure", |p: &mut HookParams| {
+        &mut p.damper.atmospheric_pressure
+    });
+    t.real(
+        "damper_damping_compression",
+        "kg/m",
+        "orifice coefficient in compression, N.s2/m2 (= kg/m)",
+        |p: &mut HookParams| &mut p.damper.damping_compression,
+    );
+    t.real(
+        "damper_damping_extension",
+        "kg/m",
+        "orifice coefficient in extension, N.s2/m2 (= kg/m)",
+        |p: &mut HookParams| &mut p.damper.damping_extension,
+    );
+    t.real(
+        "damper_relief_pressure",
+        "Pa",
+        "relief valve setting: largest orifice pressure drop (0: no relief valve)",
+        |p: &mut HookParams| &mut p.damper.relief_pressure,
+    );
+    t.real("contact_stiffness", "N/m", "hook-deck penalty stiffness", |p: &mut HookParams| &mut p.contact_stiffness);
+    t.real("restitution", "1", "hook-deck coefficient of restitution", |p: &mut HookParams| &mut p.restitution);
+    t.real("friction", "1", "hook-deck friction coefficient", |p: &mut HookParams| &mut p.friction);
+    t.real("deck_height", "m", "deck plane height at t = 0", |p: &mut HookParams| &mut p.deck_height);
+    for (i, axis) in ["x", "y", "z"].into_iter().enumerate() {
+        t.real(
+            format!("{}[{}]", "deck_velocity", i + 1),
+            "m/s",
+            format!("{}, {axis}", "deck velocity"),
+            move |p: &mut HookParams| &mut p.deck_velocity[i],
+        );
+    }
+    t.real("section_outer_diameter", "m", "shank tube outer diameter", |p: &mut HookParams| {
+        &mut p.section_outer_diameter
+    });
+    t.real("section_wall_thickness", "m", "shank tube wall thickness", |p: &mut HookParams| {
+        &mut p.section_wall_thickness
+    });
+    t.real("youngs_modulus", "Pa", "shank Young's modulus (steel)", |p: &mut HookParams| &mut p.youngs_modulus);
+    t.real("poisson_ratio", "1", "shank Poisson's ratio (steel)", |p: &mut HookParams| &mut p.poisson_ratio);
+    t.real("gravity", "m/s2", "gravitational acceleration (along deck -z)", |p: &mut HookParams| &mut p.gravity);
+    t.real("initial_theta", "rad", "pitch at initialization", |p: &mut HookParams| &mut p.initial_theta);
+    t.real("initial_theta_rate", "rad/s", "pitch rate at initialization", |p: &mut HookParams| {
+        &mut p.initial_theta_rate
+    });
+    t.real("initial_psi", "rad", "lateral yaw at initialization", |p: &mut HookParams| &mut p.initial_psi);
+    t.real("initial_psi_rate", "rad/s", "lateral yaw rate at initialization", |p: &mut HookParams| {
+        &mut p.initial_psi_rate
+    });
+    if rigid {
+        t.real("max_substep", "s", "largest RK4 sub-step", |p: &mut HookParams| &mut p.max_substep);
+    }
+    if rigid {
+        t.real(
             "stress_mode_frequency",
-            d.stress_mode_frequency,
             "Hz",
             "shank bending mode the stress goes through (0: pinned-free first mode; < 0: quasi-static)",
-        ),
-        stress_mode_damping: rigid(t, "stress_mode_damping", d.stress_mode_damping, "1", "its damping ratio"),
-        geometry: declare_head_parameters(t),
+            |p: &mut HookParams| &mut p.stress_mode_frequency,
+        );
     }
+    if rigid {
+        t.real("stress_mode_damping", "1", "its damping ratio", |p: &mut HookParams| &mut p.stress_mode_damping);
+    }
+    t.nest("", head_table(), |p: &mut HookParams| &mut p.head);
+    t
+}
+
+/// The values the parameters are declared with: the defaults, but a zero
+/// centre-of-mass distance and inertias, which mean "the slender rod's of
+/// the length and mass set" ([`read_params`]).
+fn declared_defaults() -> HookParams {
+    HookParams { cg_distance: 0.0, inertia_pitch: 0.0, inertia_yaw: 0.0, ..HookParams::default() }
 }
 
 fn declare_outputs(t: &mut VariableTable) -> OutputPorts {
@@ -375,57 +324,13 @@ fn declare_outputs(t: &mut VariableTable) -> OutputPorts {
 /// inertia (the declared default) is the slender rod's of the set length
 /// and mass (L / 2, m L^2 / 3), so a scenario that changes the length keeps
 /// a consistent body and the two levels take the same parameters.
-pub fn read_params(p: &ParamPorts, v: &Values) -> HookParams {
-    let r = |x: RealRef| v.real(x);
-    let d = HookParams::default();
-    let o = |x: Option<RealRef>, default: f64| x.map_or(default, r);
-    let (length, mass) = (r(p.length), o(p.mass, d.mass));
+pub fn read_params(p: &DeclaredParameters<HookParams>, v: &Values) -> HookParams {
+    let mut params = declared_defaults();
+    p.read(v, &mut params).expect("the hook declares no counts, so reading cannot fail");
+    let (length, mass) = (params.length, params.mass);
     let rod = |x: f64, derived: f64| if x == 0.0 { derived } else { x };
-    HookParams {
-        length,
-        mass,
-        cg_distance: rod(o(p.cg_distance, 0.0), 0.5 * length),
-        inertia_pitch: rod(o(p.inertia_pitch, 0.0), mass * length * length / 3.0),
-        inertia_yaw: rod(o(p.inertia_yaw, 0.0), mass * length * length / 3.0),
-        tip_radius: r(p.tip_radius),
-        theta_min: r(p.theta_min),
-        theta_max: r(p.theta_max),
-        psi_max: r(p.psi_max),
-        stop_stiffness: r(p.stop_stiffness),
-        stop_damping: r(p.stop_damping),
-        lateral_stiffness: r(p.lateral_stiffness),
-        lateral_damping: r(p.lateral_damping),
-        damper: HoldDownDamper {
-            attach_body: v.vec3(&p.damper_attach_body),
-            attach_distance: r(p.damper_attach_distance),
-            attach_offset: r(p.damper_attach_offset),
-            theta_0: r(p.damper_theta_0),
-            area: r(p.damper_area),
-            precharge_pressure: r(p.damper_precharge_pressure),
-            gas_volume: r(p.damper_gas_volume),
-            exponent: r(p.damper_exponent),
-            atmospheric_pressure: r(p.damper_atmospheric_pressure),
-            damping_compression: r(p.damper_damping_compression),
-            damping_extension: r(p.damper_damping_extension),
-            relief_pressure: r(p.damper_relief_pressure),
-        },
-        contact_stiffness: r(p.contact_stiffness),
-        restitution: r(p.restitution),
-        friction: r(p.friction),
-        deck_height: r(p.deck_height),
-        deck_velocity: v.vec3(&p.deck_velocity),
-        section_outer_diameter: r(p.section_outer_diameter),
-        section_wall_thickness: r(p.section_wall_thickness),
-        youngs_modulus: r(p.youngs_modulus),
-        poisson_ratio: r(p.poisson_ratio),
-        gravity: r(p.gravity),
-        initial_theta: r(p.initial_theta),
-        initial_theta_rate: r(p.initial_theta_rate),
-        initial_psi: r(p.initial_psi),
-        initial_psi_rate: r(p.initial_psi_rate),
-        max_substep: o(p.max_substep, d.max_substep),
-        stress_mode_frequency: o(p.stress_mode_frequency, d.stress_mode_frequency),
-        stress_mode_damping: o(p.stress_mode_damping, d.stress_mode_damping),
-        head: read_head_parameters(&p.geometry, v),
-    }
+    params.cg_distance = rod(params.cg_distance, 0.5 * length);
+    params.inertia_pitch = rod(params.inertia_pitch, mass * length * length / 3.0);
+    params.inertia_yaw = rod(params.inertia_yaw, mass * length * length / 3.0);
+    params
 }
