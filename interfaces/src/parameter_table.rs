@@ -29,6 +29,8 @@ enum Slot<P> {
     Real(Access<P, f64>),
     /// A count (FMI Integer, refused when negative).
     Count(Access<P, u32>),
+    /// An FMI Integer as it is (its range checked by the unit).
+    Integer(Access<P, i32>),
 }
 
 impl<P> Clone for Slot<P> {
@@ -36,6 +38,7 @@ impl<P> Clone for Slot<P> {
         match self {
             Slot::Real(a) => Slot::Real(a.clone()),
             Slot::Count(a) => Slot::Count(a.clone()),
+            Slot::Integer(a) => Slot::Integer(a.clone()),
         }
     }
 }
@@ -107,6 +110,22 @@ impl<P: 'static> ParameterTable<P> {
         self
     }
 
+    /// An integer field (FMI Integer) whose range the unit checks itself.
+    pub fn integer(
+        &mut self,
+        name: impl Into<String>,
+        description: impl Into<String>,
+        field: impl Fn(&mut P) -> &mut i32 + Send + Sync + 'static,
+    ) -> &mut Self {
+        self.rows.push(Row {
+            name: name.into(),
+            unit: "1",
+            description: description.into(),
+            slot: Slot::Integer(Arc::new(field)),
+        });
+        self
+    }
+
     /// Every row of `inner` (the table of a struct nested in P), its name
     /// prefixed `prefix.` (none for an empty prefix), reached through `outer`.
     pub fn nest<Q: 'static>(
@@ -121,6 +140,7 @@ impl<P: 'static> ParameterTable<P> {
             let slot = match row.slot {
                 Slot::Real(f) => Slot::Real(access(move |p: &mut P| f(outer(p)))),
                 Slot::Count(f) => Slot::Count(access(move |p: &mut P| f(outer(p)))),
+                Slot::Integer(f) => Slot::Integer(access(move |p: &mut P| f(outer(p)))),
             };
             let name = if prefix.is_empty() { row.name } else { format!("{prefix}.{}", row.name) };
             self.rows.push(Row { name, unit: row.unit, description: row.description, slot });
@@ -145,6 +165,7 @@ impl<P: 'static> ParameterTable<P> {
                         let start = i32::try_from(*f(&mut d)).expect("a default count fits an FMI Integer");
                         Ref::Integer(t.integer_parameter(&row.name, start, &row.description))
                     }
+                    Slot::Integer(f) => Ref::Integer(t.integer_parameter(&row.name, *f(&mut d), &row.description)),
                 };
                 (row, r)
             })
@@ -183,6 +204,7 @@ impl<P> DeclaredParameters<P> {
         for (row, r) in &self.rows {
             match (&row.slot, r) {
                 (Slot::Real(f), Ref::Real(r)) => *f(into) = v.real(*r),
+                (Slot::Integer(f), Ref::Integer(r)) => *f(into) = v.integer(*r),
                 (Slot::Count(f), Ref::Integer(r)) => {
                     let x = v.integer(*r);
                     *f(into) =

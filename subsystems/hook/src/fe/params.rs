@@ -13,7 +13,7 @@
 //! cut that the pendant sits in, hence the smallest section.
 
 use serde::{Deserialize, Serialize};
-use tailhook_interfaces::{IntegerRef, RealRef, UnitError, Values, VariableTable};
+use tailhook_interfaces::{ParameterTable, UnitError};
 
 /// The FE level's own parameters, SI units.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -104,75 +104,33 @@ impl FeParams {
     }
 }
 
-/// Parameter handles.
-#[derive(Debug, Clone)]
-pub struct FePorts {
-    density: RealRef,
-    shank_elements: IntegerRef,
-    head_elements: IntegerRef,
-    head_width: RealRef,
-    head_height: RealRef,
-    groove_width: RealRef,
-    groove_height: RealRef,
-    junction_diameter: RealRef,
-    head_length: RealRef,
-    groove_length: RealRef,
-    junction_length: RealRef,
-    structural_damping: RealRef,
-}
-
-impl FePorts {
-    pub fn declare(t: &mut VariableTable) -> Self {
-        let d = FeParams::default();
-        Self {
-            density: t.parameter("density", d.density, "kg/m3", "steel density"),
-            shank_elements: t.integer_parameter("shank_elements", d.shank_elements, "beam elements along the shank"),
-            head_elements: t.integer_parameter(
-                "head_elements",
-                d.head_elements,
-                "beam elements per head region (head, groove, junction)",
-            ),
-            head_width: t.parameter("head_width", d.head_width, "m", "solid head section width (hook y)"),
-            head_height: t.parameter("head_height", d.head_height, "m", "solid head section height (hook z)"),
-            groove_width: t.parameter("groove_width", d.groove_width, "m", "groove (throat) section width"),
-            groove_height: t.parameter("groove_height", d.groove_height, "m", "groove (throat) section height"),
-            junction_diameter: t.parameter(
-                "junction_diameter",
-                d.junction_diameter,
-                "m",
-                "solid round head-shank junction diameter",
-            ),
-            head_length: t.parameter("head_length", d.head_length, "m", "mesh: head length from the hook point"),
-            groove_length: t.parameter("groove_length", d.groove_length, "m", "mesh: groove length after the head"),
-            junction_length: t.parameter(
-                "junction_length",
-                d.junction_length,
-                "m",
-                "mesh: head-shank junction length after the groove",
-            ),
-            structural_damping: t.parameter(
-                "structural_damping",
-                d.structural_damping,
-                "1/s",
-                "damping of the motion relative to the joint part, ratio alpha / (2 omega)",
-            ),
-        }
-    }
-
-    pub fn read(&self, v: &Values) -> FeParams {
-        FeParams {
-            density: v.real(self.density),
-            shank_elements: v.integer(self.shank_elements),
-            head_elements: v.integer(self.head_elements),
-            head_width: v.real(self.head_width),
-            head_height: v.real(self.head_height),
-            groove_width: v.real(self.groove_width),
-            groove_height: v.real(self.groove_height),
-            junction_diameter: v.real(self.junction_diameter),
-            head_length: v.real(self.head_length),
-            groove_length: v.real(self.groove_length),
-            junction_length: v.real(self.junction_length),
-            structural_damping: v.real(self.structural_damping),
-        }
-    }
+/// The FE level's own parameters, in declaration order (the order fixes
+/// the value references); units, defaults and sources are FeParams' doc
+/// comments.
+pub fn fe_table() -> ParameterTable<FeParams> {
+    let mut t = ParameterTable::new();
+    t.real("density", "kg/m3", "steel density", |p: &mut FeParams| &mut p.density)
+        .integer("shank_elements", "beam elements along the shank", |p: &mut FeParams| &mut p.shank_elements)
+        .integer("head_elements", "beam elements per head region (head, groove, junction)", |p: &mut FeParams| {
+            &mut p.head_elements
+        })
+        .real("head_width", "m", "solid head section width (hook y)", |p: &mut FeParams| &mut p.head_width)
+        .real("head_height", "m", "solid head section height (hook z)", |p: &mut FeParams| &mut p.head_height)
+        .real("groove_width", "m", "groove (throat) section width", |p: &mut FeParams| &mut p.groove_width)
+        .real("groove_height", "m", "groove (throat) section height", |p: &mut FeParams| &mut p.groove_height)
+        .real("junction_diameter", "m", "solid round head-shank junction diameter", |p: &mut FeParams| {
+            &mut p.junction_diameter
+        })
+        .real("head_length", "m", "mesh: head length from the hook point", |p: &mut FeParams| &mut p.head_length)
+        .real("groove_length", "m", "mesh: groove length after the head", |p: &mut FeParams| &mut p.groove_length)
+        .real("junction_length", "m", "mesh: head-shank junction length after the groove", |p: &mut FeParams| {
+            &mut p.junction_length
+        })
+        .real(
+            "structural_damping",
+            "1/s",
+            "damping of the motion relative to the joint part, ratio alpha / (2 omega)",
+            |p: &mut FeParams| &mut p.structural_damping,
+        );
+    t
 }

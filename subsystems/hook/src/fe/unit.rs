@@ -39,7 +39,7 @@
 
 use super::joint::{advance_rate, bias, joint_torque};
 use super::mesh::{HookMesh, build};
-use super::params::{FeParams, FePorts};
+use super::params::{FeParams, fe_table};
 use crate::dynamics::{Drive, contact_law};
 use crate::kinematics::HookFrame;
 use crate::params::HookParams;
@@ -48,7 +48,7 @@ use crate::regions::{region_code, station_fraction};
 use crate::unit::{check_drive, drive_at, read_drive};
 use nalgebra::{UnitQuaternion, Vector3};
 use serde::{Deserialize, Serialize};
-use tailhook_interfaces::{RealRef, StepIo, Unit, UnitError, UnitInfo, Values, VariableTable};
+use tailhook_interfaces::{DeclaredParameters, RealRef, StepIo, Unit, UnitError, UnitInfo, Values, VariableTable};
 use tailhook_mechanics::central_difference::{
     CentralDifference, SAFETY_FACTOR, kinetic_energy, spring_step, stable_step,
 };
@@ -59,7 +59,7 @@ use tailhook_mechanics::{NodalLoad, NodalMass, NodeState};
 #[derive(Debug, Clone)]
 pub struct HookFePorts {
     pub common: HookPorts,
-    fe: FePorts,
+    fe: DeclaredParameters<FeParams>,
     mass: RealRef,
     cg_distance: RealRef,
     inertia_pitch: RealRef,
@@ -475,7 +475,7 @@ impl Unit for HookFe {
 
     fn declare(table: &mut VariableTable) -> HookFePorts {
         let common = HookPorts::declare(table, Level::Fe);
-        let fe = FePorts::declare(table);
+        let fe = fe_table().declare(table, &FeParams::default());
         HookFePorts {
             common,
             fe,
@@ -492,7 +492,8 @@ impl Unit for HookFe {
         let mut params = read_params(&ports.common.params, values);
         params.validate_mechanism()?;
         ports.common.publish_head_shape(values, &params.head);
-        let fe = ports.fe.read(values);
+        let mut fe = FeParams::default();
+        ports.fe.read(values, &mut fe)?;
         fe.validate()?;
         let d = read_drive(&ports.common, start_time, |r| values.real(r), |_| 0.0);
         check_drive(&d, "at initialization")?;
