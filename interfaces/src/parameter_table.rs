@@ -85,13 +85,7 @@ impl<P: 'static> ParameterTable<P> {
         description: impl Into<String>,
         field: impl Fn(&mut P) -> &mut f64 + Send + Sync + 'static,
     ) -> &mut Self {
-        self.rows.push(Row {
-            name: name.into(),
-            unit,
-            description: description.into(),
-            slot: Slot::Real(Arc::new(field)),
-        });
-        self
+        self.push(name.into(), unit, description.into(), Slot::Real(Arc::new(field)))
     }
 
     /// A count field (FMI Integer; a negative value is refused when read).
@@ -101,13 +95,7 @@ impl<P: 'static> ParameterTable<P> {
         description: impl Into<String>,
         field: impl Fn(&mut P) -> &mut u32 + Send + Sync + 'static,
     ) -> &mut Self {
-        self.rows.push(Row {
-            name: name.into(),
-            unit: "1",
-            description: description.into(),
-            slot: Slot::Count(Arc::new(field)),
-        });
-        self
+        self.push(name.into(), "1", description.into(), Slot::Count(Arc::new(field)))
     }
 
     /// An integer field (FMI Integer) whose range the unit checks itself.
@@ -117,12 +105,11 @@ impl<P: 'static> ParameterTable<P> {
         description: impl Into<String>,
         field: impl Fn(&mut P) -> &mut i32 + Send + Sync + 'static,
     ) -> &mut Self {
-        self.rows.push(Row {
-            name: name.into(),
-            unit: "1",
-            description: description.into(),
-            slot: Slot::Integer(Arc::new(field)),
-        });
+        self.push(name.into(), "1", description.into(), Slot::Integer(Arc::new(field)))
+    }
+
+    fn push(&mut self, name: String, unit: &'static str, description: String, slot: Slot<P>) -> &mut Self {
+        self.rows.push(Row { name, unit, description, slot });
         self
     }
 
