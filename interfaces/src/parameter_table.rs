@@ -88,6 +88,24 @@ impl<P: 'static> ParameterTable<P> {
         self.push(name.into(), unit, description.into(), Slot::Real(Arc::new(field)))
     }
 
+    /// A vector field: three Real rows `name[1..3]`, described "what, x"
+    /// (y, z).
+    pub fn vector(
+        &mut self,
+        name: &str,
+        unit: &'static str,
+        what: &str,
+        field: impl Fn(&mut P) -> &mut [f64; 3] + Send + Sync + 'static,
+    ) -> &mut Self {
+        let field = Arc::new(field);
+        for (i, axis) in ["x", "y", "z"].into_iter().enumerate() {
+            let f = field.clone();
+            let slot = Slot::Real(access(move |p: &mut P| &mut f(p)[i]));
+            self.push(format!("{name}[{}]", i + 1), unit, format!("{what}, {axis}"), slot);
+        }
+        self
+    }
+
     /// A count field (FMI Integer; a negative value is refused when read).
     pub fn count(
         &mut self,
@@ -225,6 +243,7 @@ mod tests {
     struct P {
         a: f64,
         v: [f64; 2],
+        w: [f64; 3],
         n: u32,
         inner: Inner,
     }
@@ -236,6 +255,7 @@ mod tests {
         t.real("a", "m", "a length", |p: &mut P| &mut p.a)
             .real("v[1]", "m", "first", |p: &mut P| &mut p.v[0])
             .real("v[2]", "m", "second", |p: &mut P| &mut p.v[1])
+            .vector("w", "m/s", "a velocity", |p: &mut P| &mut p.w)
             .count("n", "a count", |p: &mut P| &mut p.n)
             .nest("inner", inner, |p: &mut P| &mut p.inner);
         t
@@ -243,13 +263,14 @@ mod tests {
 
     #[test]
     fn declared_rows_start_at_the_defaults_and_read_back_into_their_fields() {
-        let defaults = P { a: 1.5, v: [2.0, 3.0], n: 4, inner: Inner { k: 5.0 } };
+        let defaults = P { a: 1.5, v: [2.0, 3.0], w: [6.0, 7.0, 8.0], n: 4, inner: Inner { k: 5.0 } };
         let mut vt = VariableTable::new();
         let declared = table().declare(&mut vt, &defaults);
         let names: Vec<String> = vt.variables().iter().map(|v| v.name.clone()).collect();
-        assert_eq!(names, ["a", "v[1]", "v[2]", "n", "inner.k"]);
+        assert_eq!(names, ["a", "v[1]", "v[2]", "w[1]", "w[2]", "w[3]", "n", "inner.k"]);
+        assert_eq!(vt.variables()[5].description.as_deref(), Some("a velocity, z"));
         let values = vt.start_values();
-        let mut read = P { a: 0.0, v: [0.0; 2], n: 0, inner: Inner::default() };
+        let mut read = P { a: 0.0, v: [0.0; 2], w: [0.0; 3], n: 0, inner: Inner::default() };
         declared.read(&values, &mut read).unwrap();
         assert_eq!(read, defaults);
         assert!(declared.real_ref("inner.k").is_some() && declared.real_ref("n").is_none());

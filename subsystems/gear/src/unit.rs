@@ -65,14 +65,12 @@ pub struct GearOleo {
 /// references); units, defaults and sources are GearParams' doc comments.
 fn parameter_table() -> ParameterTable<GearParams> {
     let mut t = ParameterTable::new();
-    for (i, axis) in ["x", "y", "z"].into_iter().enumerate() {
-        t.real(
-            format!("axis_body[{}]", i + 1),
-            "1",
-            format!("strut axis in the body frame, unit vector from attach point to axle, {axis}"),
-            move |p: &mut GearParams| &mut p.axis_body[i],
-        );
-    }
+    t.vector(
+        "axis_body",
+        "1",
+        "strut axis in the body frame, unit vector from attach point to axle",
+        |p: &mut GearParams| &mut p.axis_body,
+    );
     t.real("length_extended", "m", "attach point to axle centre at full extension (estimate)", |p: &mut GearParams| {
         &mut p.length_extended
     });

@@ -144,14 +144,12 @@ fn parameter_table(level: Level) -> ParameterTable<HookParams> {
         &mut p.lateral_stiffness
     });
     t.real("lateral_damping", "N.m.s/rad", "lateral damper c_psi", |p: &mut HookParams| &mut p.lateral_damping);
-    for (i, axis) in ["x", "y", "z"].into_iter().enumerate() {
-        t.real(
-            format!("{}[{}]", "damper_attach_body", i + 1),
-            "m",
-            format!("{}, {axis}", "hold-down damper fuselage attachment from the pivot, body frame"),
-            move |p: &mut HookParams| &mut p.damper.attach_body[i],
-        );
-    }
+    t.vector(
+        "damper_attach_body",
+        "m",
+        "hold-down damper fuselage attachment from the pivot, body frame",
+        |p: &mut HookParams| &mut p.damper.attach_body,
+    );
     t.real("damper_attach_distance", "m", "hold-down damper hook attachment along the shank", |p: &mut HookParams| {
         &mut p.damper.attach_distance
     });
@@ -197,14 +195,7 @@ fn parameter_table(level: Level) -> ParameterTable<HookParams> {
     t.real("restitution", "1", "hook-deck coefficient of restitution", |p: &mut HookParams| &mut p.restitution);
     t.real("friction", "1", "hook-deck friction coefficient", |p: &mut HookParams| &mut p.friction);
     t.real("deck_height", "m", "deck plane height at t = 0", |p: &mut HookParams| &mut p.deck_height);
-    for (i, axis) in ["x", "y", "z"].into_iter().enumerate() {
-        t.real(
-            format!("{}[{}]", "deck_velocity", i + 1),
-            "m/s",
-            format!("{}, {axis}", "deck velocity"),
-            move |p: &mut HookParams| &mut p.deck_velocity[i],
-        );
-    }
+    t.vector("deck_velocity", "m/s", "deck velocity", |p: &mut HookParams| &mut p.deck_velocity);
     t.real("section_outer_diameter", "m", "shank tube outer diameter", |p: &mut HookParams| {
         &mut p.section_outer_diameter
     });
