@@ -215,10 +215,10 @@ mod tests {
     /// at 1.1 of it, so after 50 steps 0.8^50 = 1.4e-5 and 1.2^50 = 9.1e3
     /// times the kick. Measured 1.3e-5 and 7.2e2 (the growth is 1.14 a
     /// step, not 1.2: the lead's and the first element's springs take part
-    /// in each swing). Asserted: below 1e-3 and above 1e2 times the kick
-    /// (decay and growth, each a decade inside the measured), and the bound
-    /// within 1 % of 2 m / Z, what (2 / omega)(sqrt(1 + xi^2) - xi) tends
-    /// to for so heavy a dashpot (xi = 84; measured 6e-4).
+    /// in each swing). Asserted: below 1e-4 and above 1e2 times the kick
+    /// (decay and growth, each within a decade of the measured), and the
+    /// bound within 5e-3 of 2 m / Z, what (2 / omega)(sqrt(1 + xi^2) - xi)
+    /// tends to for so heavy a dashpot (xi = 84; measured 6e-4).
     #[test]
     fn the_lead_dashpot_s_step_bound_is_the_critical_step_of_a_lagged_dashpot() {
         let (below, bound) = kicked_terminal(0.9, 50);
@@ -228,8 +228,8 @@ mod tests {
         println!(
             "bound {bound:.4e} s (2 m / Z = {closed:.4e} s); after 50 steps {below:.2e} of the kick at 0.9, {above:.2e} at 1.1"
         );
-        assert!((bound / closed - 1.0).abs() < 0.01, "bound {bound} vs {closed}");
-        assert!(below < 1e-3, "stable step: {below} of the kick");
+        assert!((bound / closed - 1.0).abs() < 5e-3, "bound {bound} vs {closed}");
+        assert!(below < 1e-4, "stable step: {below} of the kick");
         assert!(above > 1e2, "past the bound: {above} of the kick");
     }
 
