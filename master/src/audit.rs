@@ -213,11 +213,11 @@ impl EnergyAudit {
         names
     }
 
-    /// Values of [`EnergyAudit::signal_names`].
-    pub fn signal_values(&self) -> Vec<f64> {
-        let mut v = vec![self.total_error()];
-        v.extend(self.groups.iter().map(|g| g.owner_work - g.other_work));
-        v
+    /// Appends the values of [`EnergyAudit::signal_names`] (every macro
+    /// step, so into the caller's buffer rather than a new one).
+    pub fn push_signal_values(&self, out: &mut Vec<f64>) {
+        out.push(self.total_error());
+        out.extend(self.groups.iter().map(|g| g.owner_work - g.other_work));
     }
 
     pub fn to_json(&self) -> Value {

@@ -26,7 +26,7 @@ impl RunObserver for EnergyBooks {
 
     fn publish(&self, values: &mut Vec<f64>) {
         if !self.audit.is_empty() {
-            values.extend(self.audit.signal_values());
+            self.audit.push_signal_values(values);
         }
     }
 
