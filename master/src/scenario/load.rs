@@ -1,7 +1,7 @@
 //! Reading a scenario file: TOML syntax, schema (unknown keys refused, types
 //! checked), then the values themselves (positive step, ordered times, ...).
 
-use super::{Clock, Scenario, ScenarioSpec, merge};
+use super::{Clock, Scenario, ScenarioSpec, merge, parameter_sets};
 use std::fmt;
 use std::path::{Path, PathBuf};
 
@@ -69,8 +69,9 @@ pub fn parse(text: &str, file: &Path, base_dir: &Path) -> Result<Scenario, Scena
     if !table.contains_key("base") {
         merge::check_no_removals_without_base(&table, file)?;
     }
-    let spec: ScenarioSpec = if table.contains_key("base") {
-        let merged = with_bases(table, file, base_dir, 0)?;
+    let spec: ScenarioSpec = if table.contains_key("base") || names_a_parameter_set(&table) {
+        let mut merged = with_bases(table, file, base_dir, 0)?;
+        parameter_sets::expand(&mut merged, file, base_dir)?;
         serde_path_to_error::deserialize(toml::Value::Table(merged)).map_err(|e| {
             let key = e.path().to_string();
             ScenarioError {
@@ -161,6 +162,7 @@ pub fn load_with(path: &Path, edits: &[Edit]) -> Result<Scenario, ScenarioError>
             })?;
         }
     }
+    parameter_sets::expand(&mut merged, path, &base_dir)?;
     let spec: ScenarioSpec = serde_path_to_error::deserialize(toml::Value::Table(merged)).map_err(|e| {
         let key = e.path().to_string();
         ScenarioError {
@@ -173,6 +175,14 @@ pub fn load_with(path: &Path, edits: &[Edit]) -> Result<Scenario, ScenarioError>
     let clock = check_master(&spec, path)?;
     check_names(&spec, path)?;
     Ok(Scenario { file: path.into(), base_dir, spec, clock })
+}
+
+/// Whether a unit of `table` names a parameter set.
+fn names_a_parameter_set(table: &toml::Table) -> bool {
+    table
+        .get("units")
+        .and_then(|u| u.as_table())
+        .is_some_and(|units| units.values().any(|u| u.as_table().is_some_and(|u| u.contains_key("parameter_set"))))
 }
 
 /// Resolves `base` chains (at most 8 deep) into one merged table.
@@ -222,6 +232,9 @@ fn anchor_paths(table: &mut toml::Table, dir: &Path) {
             && crate::plugins::looks_like_path(plugin.as_str())
         {
             anchor(plugin);
+        }
+        if let Some(toml::Value::String(set)) = unit.get_mut("parameter_set") {
+            anchor(set);
         }
         if let Some(toml::Value::Table(params)) = unit.get_mut("parameters") {
             for (k, v) in params.iter_mut() {

@@ -28,6 +28,7 @@
 mod clock;
 mod load;
 mod merge;
+mod parameter_sets;
 
 pub use clock::{Clock, TICKS_PER_SECOND};
 pub use load::{Edit, ScenarioError, key_path, load, load_with, parse};
@@ -324,6 +325,12 @@ impl AlgorithmKind {
 pub struct UnitSpec {
     /// Plugin name (`twomass-left`), a library path, an unpacked FMU folder or an `.fmu`.
     pub plugin: String,
+    /// A parameter set: a TOML file of `name = value` rows (a tire's data
+    /// book, say), relative to the scenario file that names it. Its values
+    /// are written into `parameters` when the scenario is read
+    /// ([`super::parameter_sets`]); a value in `parameters` wins.
+    #[serde(default)]
+    pub parameter_set: Option<String>,
     /// Parameter values by variable name.
     #[serde(default)]
     pub parameters: IndexMap<String, toml::Value>,

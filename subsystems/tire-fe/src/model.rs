@@ -29,7 +29,7 @@ use serde::{Deserialize, Serialize};
 use tailhook_interfaces::UnitError;
 use tailhook_mechanics::central_difference::SAFETY_FACTOR;
 use tailhook_mechanics::contact::{ContactPoint, NormalLaw, PenaltyContact, TangentialState};
-use tailhook_tire::geometry::Kinematics;
+use tailhook_tire_template::geometry::Kinematics;
 
 /// Mass damping during the inflation, 1/s: about twice the lowest inflation
 /// mode's circular frequency (~50 Hz), so it settles in a few of its periods.
@@ -63,6 +63,9 @@ pub struct Evaluation {
     pub rim_force: Vector3<f64>,
     /// Its moment about the wheel centre, D, N.m.
     pub rim_moment: Vector3<f64>,
+    /// Sum of the normal forces between the cavity wall and the flange tips, N.
+    #[serde(default)]
+    pub rim_contact_force: f64,
 }
 
 /// The model.
@@ -86,6 +89,10 @@ pub struct Model {
     pub f: Vec<Vector3<f64>>,
     /// Penalty stiffness per tread node, N/m.
     contact_stiffness: Vec<f64>,
+    /// Free nodes of the cavity's wall with their penalty stiffness
+    /// against the rim's flange tips, N/m ([`Model::forces`]).
+    #[serde(default)]
+    inner: Vec<(usize, f64)>,
     tangential: Vec<TangentialState>,
     pub gas: Gas,
     /// CFL sub-step, s.
@@ -134,6 +141,14 @@ impl Model {
             mesh.tread.iter().map(|&(a, _)| p.contact_penalty_factor * mass[a] / stable_step.powi(2)).collect();
         let wheel = mesh.positions.clone();
         let ntread = mesh.tread.len();
+        // Wall nodes that start inside the flange cylinder (beside the
+        // beads) are the rim's neighbours, not a bottoming tire: left out.
+        let outside_flange = |a: usize| mesh.positions[a].x.hypot(mesh.positions[a].z) > p.flange_radius;
+        let mut inner: Vec<usize> =
+            mesh.cavity.iter().flatten().copied().filter(|&a| !mesh.on_rim[a] && outside_flange(a)).collect();
+        inner.sort_unstable();
+        inner.dedup();
+        let inner = inner.into_iter().map(|a| (a, p.contact_penalty_factor * mass[a] / stable_step.powi(2))).collect();
         let mut model = Self {
             x: mesh.positions.clone(),
             v: vec![Vector3::zeros(); n],
@@ -144,6 +159,7 @@ impl Model {
             hourglass_stiffness,
             wheel,
             contact_stiffness,
+            inner,
             tangential: vec![TangentialState::default(); ntread],
             gas: Gas {
                 exponent: p.gas_exponent,
@@ -166,6 +182,20 @@ impl Model {
             p,
         };
         model.inflate()?;
+        // The rim's share of the whole wheel's inertia: what the mesh (its
+        // nodes about the spin axis, in the inflated wheel frame) leaves.
+        let mesh_inertia: f64 = (0..model.x.len())
+            .filter(|&a| !model.mesh.on_rim[a])
+            .map(|a| model.mass[a] * model.wheel[a].x.hypot(model.wheel[a].z).powi(2))
+            .sum();
+        model.p.wheel_inertia = model.p.total_wheel_inertia - mesh_inertia;
+        if model.p.wheel_inertia < 0.05 * model.p.total_wheel_inertia {
+            return Err(error(format!(
+                "parameter \"wheel_inertia\" = {} kg.m2: expected the whole wheel's polar inertia, above the \
+                 meshed tire's own {mesh_inertia:.3} kg.m2 by at least 5 % (the rim, hub and brake)",
+                model.p.total_wheel_inertia
+            )));
+        }
         model.place(k);
         // A tread already deep in the deck would meet the full penalty
         // stiffness at once and crush the elements in the first sub-step.
@@ -308,6 +338,30 @@ impl Model {
                     parts[1] += c.friction_work;
                     parts[2] -= c.viscous * self.v[a].z * dt;
                 }
+            }
+        }
+        // Bottoming: the cavity's wall meets the rim's flange tips, the
+        // cylinder of the flange radius between the flanges (the rim well
+        // below it is not modelled: only the tips stop a crushed tire).
+        // Frictionless penalty; the reaction goes to the rim.
+        let axis = k.q * Vector3::y();
+        let half_rim = 0.5 * self.p.mesh.rim_width;
+        for &(a, stiffness) in &self.inner {
+            let d = x[a] - k.r;
+            let along = d.dot(&axis);
+            if along.abs() > half_rim {
+                continue;
+            }
+            let radial = d - axis * along;
+            let r = radial.norm();
+            let gap = r - self.p.flange_radius;
+            if gap < 0.0 && r > 0.0 {
+                let force = radial * (-stiffness * gap / r);
+                f[a] += force;
+                reaction -= force;
+                reaction_moment -= d.cross(&force);
+                e.contact_elastic += 0.5 * stiffness * gap * gap;
+                e.rim_contact_force += -stiffness * gap;
             }
         }
         for &(a, force) in &self.cable_load {

@@ -24,40 +24,27 @@ use crate::parameters::ParameterPorts;
 use crate::profile::{PROFILE_POINTS, profile};
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
-use tailhook_interfaces::nodes::NodeLoad;
 use tailhook_interfaces::{RealRef, StepIo, Unit, UnitError, UnitInfo, Values, VariableTable};
-use tailhook_tire::geometry::{Contact, Kinematics};
-use tailhook_tire::nodes::{CablePorts, WheelShape, axle_kinematics};
-use tailhook_tire::slip::{slip_angle, slip_ratio};
+use tailhook_tire_template::geometry::{Contact, Kinematics};
+use tailhook_tire_template::nodes::{WheelShape, axle_kinematics};
+use tailhook_tire_template::slip::{slip_angle, slip_ratio};
+use tailhook_tire_template::{LoadFeedthrough, TirePorts, TireReport};
 
-/// Value references of the unit.
+/// Value references of the unit: its parameters, the ports every tire
+/// level shares, and its own outputs.
 #[derive(Debug, Clone)]
 pub struct TireFePorts {
     params: ParameterPorts,
-    axle: NodeLoad,
-    deflection: RealRef,
-    vertical_load: RealRef,
-    longitudinal_force: RealRef,
-    lateral_force: RealRef,
-    slip_ratio: RealRef,
-    slip_angle: RealRef,
-    spin_rate: RealRef,
-    in_contact: RealRef,
-    equivalent_stiffness: RealRef,
-    energy_dissipated: RealRef,
-    spin_kinetic_energy: RealRef,
-    elastic_energy: RealRef,
-    centre: [RealRef; 3],
-    axis: [RealRef; 3],
-    loaded_radius: RealRef,
-    cable: CablePorts,
+    shared: TirePorts,
     gas_pressure: RealRef,
     cavity_volume: RealRef,
     contact_area: RealRef,
     contact_pressure: RealRef,
     contact_pressure_weighted: RealRef,
+    rim_contact_force: RealRef,
     tire_mass: RealRef,
     added_mass: RealRef,
+    rim_inertia: RealRef,
     stable_step: RealRef,
     inflated_radius: RealRef,
     profile_x: [RealRef; PROFILE_POINTS],
@@ -85,46 +72,49 @@ impl TireFe {
         let bearing = if omega == 0.0 { 0.0 } else { -p.bearing_friction_torque.copysign(omega) };
         let moment =
             moment - moment.dot(&c.axis) * c.axis - bearing * c.axis - p.wheel_inertia * m.spin * k.w.cross(&c.axis);
-        values.set_vec3(&ports.axle.f, force.into());
-        values.set_vec3(&ports.axle.m, moment.into());
-        values.set_real(ports.deflection, c.deflection);
-        values.set_real(ports.vertical_load, vertical);
-        values.set_real(ports.longitudinal_force, longitudinal);
-        values.set_real(ports.lateral_force, lateral);
         let floor = p.slip_velocity_floor;
-        values.set_real(ports.slip_ratio, slip_ratio(omega, c.effective_radius, c.v_long, floor));
-        values.set_real(ports.slip_angle, slip_angle(c.v_lat, c.v_long, floor));
-        values.set_real(ports.spin_rate, omega);
-        values.set_real(ports.in_contact, if e.contact_nodes > 0 { 1.0 } else { 0.0 });
         let stiffness = if e.contact_nodes > 0 && c.deflection > 1e-3 {
             vertical / c.deflection
         } else {
             p.inflation_pressure * std::f64::consts::PI * (2.0 * m.inflated_radius * p.mesh.width).sqrt()
         };
-        values.set_real(ports.equivalent_stiffness, stiffness);
-        values.set_real(ports.energy_dissipated, m.dissipated);
-        values.set_real(ports.spin_kinetic_energy, m.spin_kinetic_energy(k));
-        values.set_real(ports.elastic_energy, m.elastic_energy());
-        values.set_vec3(&ports.centre, k.r.into());
-        values.set_vec3(&ports.axis, c.axis.into());
         // The tire's extent along the down direction: centre to deck when loaded.
         let loaded = m.mesh.tread.iter().map(|&(a, _)| (m.x[a] - k.r).dot(&c.down)).fold(0.0, f64::max);
         let loaded = if e.contact_nodes > 0 { m.inflated_radius - c.deflection } else { loaded };
-        values.set_real(ports.loaded_radius, loaded);
-        let shape = WheelShape {
-            outer_radius: m.inflated_radius,
+        let report = TireReport {
+            axle_force: force,
+            axle_moment: moment,
+            deflection: c.deflection,
+            vertical_load: vertical,
+            longitudinal_force: longitudinal,
+            lateral_force: lateral,
+            slip_ratio: slip_ratio(omega, c.effective_radius, c.v_long, floor),
+            slip_angle: slip_angle(c.v_lat, c.v_long, floor),
+            spin_rate: omega,
+            in_contact: e.contact_nodes > 0,
+            equivalent_stiffness: stiffness,
+            energy_dissipated: m.dissipated,
+            spin_kinetic_energy: m.spin_kinetic_energy(k),
+            elastic_energy: m.elastic_energy(),
+            axis: c.axis,
             loaded_radius: loaded,
-            width: p.mesh.width,
-            spin_rate: m.spin,
+            shape: WheelShape {
+                outer_radius: m.inflated_radius,
+                loaded_radius: loaded,
+                width: p.mesh.width,
+                spin_rate: m.spin,
+            },
         };
-        ports.cable.write(values, k, &shape);
+        ports.shared.write(values, k, &report);
         values.set_real(ports.gas_pressure, e.pressure);
         values.set_real(ports.cavity_volume, e.volume);
         values.set_real(ports.contact_area, e.contact_area);
         values.set_real(ports.contact_pressure, if e.contact_area > 0.0 { vertical / e.contact_area } else { 0.0 });
         let weighted = if vertical > 0.0 { e.contact_pressure_moment / vertical } else { 0.0 };
         values.set_real(ports.contact_pressure_weighted, weighted);
+        values.set_real(ports.rim_contact_force, e.rim_contact_force);
         values.set_real(ports.tire_mass, m.tire_mass);
+        values.set_real(ports.rim_inertia, p.wheel_inertia);
         values.set_real(ports.added_mass, m.added_mass);
         values.set_real(ports.stable_step, m.stable_step);
         values.set_real(ports.inflated_radius, m.inflated_radius);
@@ -151,68 +141,16 @@ impl Unit for TireFe {
 
     fn declare(t: &mut VariableTable) -> TireFePorts {
         let params = ParameterPorts::declare(t);
-        let axle = t.node_load("axle", "wheel centre and axle frame (spin axis = frame y)");
-        let axes = ["x", "y", "z"];
-        let cable = CablePorts::declare(t, &axle);
+        let shared = TirePorts::declare(t, LoadFeedthrough::Integrated);
         let profile_x = std::array::from_fn(|k| {
             t.output(&format!("profile_x[{}]", k + 1), "m", "loaded tread profile in the wheel plane, axle frame x")
         });
         let profile_z = std::array::from_fn(|k| {
             t.output(&format!("profile_z[{}]", k + 1), "m", "loaded tread profile in the wheel plane, axle frame z")
         });
-        let ports = TireFePorts {
+        TireFePorts {
             params,
-            axle,
-            deflection: t.output(
-                "deflection",
-                "m",
-                "depth of the inflated unloaded circle's lowest point below the deck",
-            ),
-            vertical_load: t.output("vertical_load", "N", "normal load of the deck on the tire (along +z)"),
-            longitudinal_force: t.output(
-                "longitudinal_force",
-                "N",
-                "tangential force on the tire along the wheel heading (negative: drag)",
-            ),
-            lateral_force: t.output(
-                "lateral_force",
-                "N",
-                "tangential force on the tire along the lateral direction (spin axis in the deck plane)",
-            ),
-            slip_ratio: t.output("slip_ratio", "1", "longitudinal slip ratio (omega R_e - v_x) / max(|v_x|, v_floor)"),
-            slip_angle: t.output("slip_angle", "rad", "slip angle atan2(v_y, max(|v_x|, v_floor))"),
-            spin_rate: t.output("spin_rate", "rad/s", "wheel spin relative to the axle, about +spin axis"),
-            in_contact: t.output("in_contact", "1", "1 while the tire touches the deck, else 0"),
-            equivalent_stiffness: t.output(
-                "equivalent_stiffness",
-                "N/m",
-                "secant vertical stiffness in contact (pressure-footprint estimate when airborne)",
-            ),
-            energy_dissipated: t.output(
-                "energy_dissipated",
-                "J",
-                "energy dissipated since the start by contact damping and friction, mass damping and the bearing",
-            ),
-            spin_kinetic_energy: t.output(
-                "spin_kinetic_energy",
-                "J",
-                "kinetic energy of the rim's spin and of the tire relative to the wheel centre",
-            ),
-            elastic_energy: t.output(
-                "elastic_energy",
-                "J",
-                "elastic energy (rubber, cords, gas, contact) relative to the inflated unloaded tire",
-            ),
-            centre: [0, 1, 2]
-                .map(|i| t.output(&format!("centre[{}]", i + 1), "m", &format!("wheel centre in D, {}", axes[i]))),
-            axis: [0, 1, 2]
-                .map(|i| t.output(&format!("axis[{}]", i + 1), "1", &format!("unit spin axis in D, {}", axes[i]))),
-            loaded_radius: t.output(
-                "loaded_radius",
-                "m",
-                "distance from the centre to the deck along the lowest point",
-            ),
-            cable,
+            shared,
             gas_pressure: t.output("gas_pressure", "Pa", "cavity gas pressure, gauge"),
             cavity_volume: t.output("cavity_volume", "m3", "gas cavity volume between rim and carcass"),
             contact_area: t.output(
@@ -230,26 +168,30 @@ impl Unit for TireFe {
                 "Pa",
                 "load-weighted mean of the nodal pressures F_i / A_i (edge nodes barely touching count little)",
             ),
+            rim_contact_force: t.output(
+                "rim_contact_force",
+                "N",
+                "sum of the normal forces between the cavity wall and the rim's flange tips (bottoming)",
+            ),
             tire_mass: t.output("tire_mass", "kg", "physical mass of the meshed tire"),
             added_mass: t.output("added_mass", "kg", "mass added by mass scaling (target_step)"),
+            rim_inertia: t.output(
+                "rim_inertia",
+                "kg.m2",
+                "polar inertia left to the rigid rim: wheel_inertia minus the mesh's own",
+            ),
             stable_step: t.output("stable_step", "s", "CFL sub-step of the explicit integration"),
             inflated_radius: t.output("inflated_radius", "m", "outer crown radius after inflation"),
             profile_x,
             profile_z,
-        };
-        let kinematics = axle.kinematics();
-        let instantaneous = [ports.deflection, ports.slip_ratio, ports.slip_angle, ports.loaded_radius];
-        for o in instantaneous.iter().chain(&ports.centre).chain(&ports.axis) {
-            t.feedthrough(*o, &kinematics);
         }
-        ports
     }
 
     fn initialize(ports: &TireFePorts, values: &mut Values, _t0: f64) -> Result<Self, UnitError> {
         let p = ports.params.read(values)?;
-        let k = axle_kinematics(&ports.axle, |r| values.real(r))?;
+        let k = axle_kinematics(&ports.shared.axle, |r| values.real(r))?;
         let unit = Self { model: Model::new(p, &k)? };
-        let cable = ports.cable.load(|r| values.real(r))?;
+        let cable = ports.shared.cable.load(|r| values.real(r))?;
         unit.write(ports, values, &k, cable);
         Ok(unit)
     }
@@ -260,8 +202,8 @@ impl Unit for TireFe {
         let (mut end, mut residual) = (None, Vector3::zeros());
         for i in 1..=n as u64 {
             let tau = if i == n as u64 { io.h } else { i as f64 * h };
-            let k = axle_kinematics(&ports.axle, |r| io.input_at(r, tau))?;
-            let (f_cable, m_cable) = ports.cable.load(|r| io.input_at(r, tau))?;
+            let k = axle_kinematics(&ports.shared.axle, |r| io.input_at(r, tau))?;
+            let (f_cable, m_cable) = ports.shared.cable.load(|r| io.input_at(r, tau))?;
             let axis = k.q * Vector3::y();
             residual = self.model.place_cable_load(&k, f_cable, m_cable);
             self.model

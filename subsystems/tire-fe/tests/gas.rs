@@ -6,8 +6,8 @@ mod common;
 use common::Harness;
 use nalgebra::{UnitQuaternion, Vector3};
 use std::f64::consts::TAU;
-use tailhook_tire::geometry::Kinematics;
 use tailhook_tire_fe::model::Model;
+use tailhook_tire_template::geometry::Kinematics;
 
 /// Exact volume of the mesh's cavity when it is rotationally symmetric: each
 /// ring of the meridian polygon is a regular n-gon and the faces between two

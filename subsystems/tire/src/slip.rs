@@ -23,17 +23,7 @@
 //! friction circle), so |F_tangential| <= mu F_z always.
 
 use serde::{Deserialize, Serialize};
-
-/// Slip ratio, 1: the tread speed `omega r_e` against the ground speed `v_x`
-/// of the contact point (m/s), normalized by `max(|v_x|, v_floor)`.
-pub fn slip_ratio(omega: f64, r_e: f64, v_x: f64, v_floor: f64) -> f64 {
-    (omega * r_e - v_x) / v_x.abs().max(v_floor)
-}
-
-/// Slip angle, rad, from the lateral and longitudinal contact point speeds (m/s).
-pub fn slip_angle(v_y: f64, v_x: f64, v_floor: f64) -> f64 {
-    v_y.atan2(v_x.abs().max(v_floor))
-}
+pub use tailhook_tire_template::slip::{slip_angle, slip_ratio};
 
 /// Magic-formula coefficients and friction coefficient.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]

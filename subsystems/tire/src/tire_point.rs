@@ -37,36 +37,21 @@
 //! each sub-step's midpoint, which makes the discrete balance with the spin
 //! energy exact up to the linearization.
 
-use crate::geometry::{Contact, Kinematics};
-use crate::nodes::{CablePorts, WheelShape, axle_kinematics};
 use crate::parameters::{ParameterPorts, TireParameters};
 use crate::slip::{slip_angle, slip_ratio};
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
-use tailhook_interfaces::nodes::NodeLoad;
-use tailhook_interfaces::{RealRef, StepIo, Unit, UnitError, UnitInfo, Values, VariableTable};
+use tailhook_interfaces::{StepIo, Unit, UnitError, UnitInfo, Values, VariableTable};
+use tailhook_tire_template::geometry::{Contact, Kinematics};
+use tailhook_tire_template::nodes::{WheelShape, axle_kinematics};
+use tailhook_tire_template::{LoadFeedthrough, TirePorts, TireReport};
 
-/// Value references of the unit.
+/// Value references of the unit: its parameters and the ports every tire
+/// level shares.
 #[derive(Debug, Clone)]
-pub struct TirePorts {
+pub struct PointTirePorts {
     params: ParameterPorts,
-    axle: NodeLoad,
-    deflection: RealRef,
-    vertical_load: RealRef,
-    longitudinal_force: RealRef,
-    lateral_force: RealRef,
-    slip_ratio: RealRef,
-    slip_angle: RealRef,
-    spin_rate: RealRef,
-    in_contact: RealRef,
-    equivalent_stiffness: RealRef,
-    energy_dissipated: RealRef,
-    spin_kinetic_energy: RealRef,
-    elastic_energy: RealRef,
-    centre: [RealRef; 3],
-    axis: [RealRef; 3],
-    loaded_radius: RealRef,
-    cable: CablePorts,
+    shared: TirePorts,
 }
 
 /// The unit: its parameters and its state.
@@ -183,39 +168,36 @@ impl TirePoint {
     }
 
     /// Writes every output for the kinematics `k`.
-    fn write(&self, ports: &TirePorts, values: &mut Values, k: &Kinematics, cable: (Vector3<f64>, Vector3<f64>)) {
+    fn write(&self, ports: &PointTirePorts, values: &mut Values, k: &Kinematics, cable: (Vector3<f64>, Vector3<f64>)) {
         let c = Contact::new(k, self.p.radius, self.p.deck_height);
         let l = self.load(c, self.spin - c.axle_spin_rate);
-        let (f, m) = self.axle_load(&l, k.w, cable);
-        values.set_vec3(&ports.axle.f, f.into());
-        values.set_vec3(&ports.axle.m, m.into());
-        values.set_real(ports.deflection, c.deflection);
-        values.set_real(ports.vertical_load, l.normal);
-        values.set_real(ports.longitudinal_force, l.longitudinal);
-        values.set_real(ports.lateral_force, l.lateral);
-        values.set_real(ports.slip_ratio, l.kappa);
-        values.set_real(ports.slip_angle, l.alpha);
-        values.set_real(ports.spin_rate, l.omega);
-        values.set_real(ports.in_contact, if c.in_contact() { 1.0 } else { 0.0 });
-        values.set_real(ports.equivalent_stiffness, self.p.law.stiffness(c.deflection));
-        values.set_real(ports.energy_dissipated, self.dissipated);
-        values.set_real(ports.spin_kinetic_energy, 0.5 * self.p.wheel_inertia * self.spin * self.spin);
-        values.set_real(ports.elastic_energy, self.p.law.energy(c.deflection));
-        values.set_vec3(&ports.centre, k.r.into());
-        values.set_vec3(&ports.axis, c.axis.into());
-        values.set_real(ports.loaded_radius, self.p.radius - c.deflection);
-        let shape = WheelShape {
-            outer_radius: self.p.radius,
-            loaded_radius: self.p.radius - c.deflection,
-            width: self.p.width,
-            spin_rate: self.spin,
+        let (axle_force, axle_moment) = self.axle_load(&l, k.w, cable);
+        let loaded_radius = self.p.radius - c.deflection;
+        let report = TireReport {
+            axle_force,
+            axle_moment,
+            deflection: c.deflection,
+            vertical_load: l.normal,
+            longitudinal_force: l.longitudinal,
+            lateral_force: l.lateral,
+            slip_ratio: l.kappa,
+            slip_angle: l.alpha,
+            spin_rate: l.omega,
+            in_contact: c.in_contact(),
+            equivalent_stiffness: self.p.law.stiffness(c.deflection),
+            energy_dissipated: self.dissipated,
+            spin_kinetic_energy: 0.5 * self.p.wheel_inertia * self.spin * self.spin,
+            elastic_energy: self.p.law.energy(c.deflection),
+            axis: c.axis,
+            loaded_radius,
+            shape: WheelShape { outer_radius: self.p.radius, loaded_radius, width: self.p.width, spin_rate: self.spin },
         };
-        ports.cable.write(values, k, &shape);
+        ports.shared.write(values, k, &report);
     }
 }
 
 impl Unit for TirePoint {
-    type Ports = TirePorts;
+    type Ports = PointTirePorts;
     const INFO: UnitInfo = UnitInfo {
         name: "tire-point",
         model_identifier: "tire_point",
@@ -227,95 +209,35 @@ impl Unit for TirePoint {
         default_step_size: 1e-3,
     };
 
-    fn declare(t: &mut VariableTable) -> TirePorts {
+    fn declare(t: &mut VariableTable) -> PointTirePorts {
         let params = ParameterPorts::declare(t);
-        let axle = t.node_load("axle", "wheel centre and axle frame (spin axis = frame y)");
-        let axes = ["x", "y", "z"];
-        let ports = TirePorts {
-            params,
-            axle,
-            deflection: t.output("deflection", "m", "tire deflection at the lowest point of the wheel circle"),
-            vertical_load: t.output("vertical_load", "N", "normal load of the deck on the tire (along +z)"),
-            longitudinal_force: t.output(
-                "longitudinal_force",
-                "N",
-                "tangential force on the tire along the wheel heading (negative: drag)",
-            ),
-            lateral_force: t.output(
-                "lateral_force",
-                "N",
-                "tangential force on the tire along the lateral direction (spin axis in the deck plane)",
-            ),
-            slip_ratio: t.output("slip_ratio", "1", "longitudinal slip ratio (omega R_e - v_x) / max(|v_x|, v_floor)"),
-            slip_angle: t.output("slip_angle", "rad", "slip angle atan2(v_y, max(|v_x|, v_floor))"),
-            spin_rate: t.output("spin_rate", "rad/s", "wheel spin relative to the axle, about +spin axis"),
-            in_contact: t.output("in_contact", "1", "1 while the tire touches the deck, else 0"),
-            equivalent_stiffness: t.output(
-                "equivalent_stiffness",
-                "N/m",
-                "tangent vertical stiffness of the elastic law at the current deflection (small-deflection limit when airborne)",
-            ),
-            energy_dissipated: t.output(
-                "energy_dissipated",
-                "J",
-                "energy dissipated since the start by vertical damping, tread slip and bearing friction",
-            ),
-            spin_kinetic_energy: t.output("spin_kinetic_energy", "J", "kinetic energy of the wheel's spin"),
-            elastic_energy: t.output("elastic_energy", "J", "elastic energy stored in the tire's deflection"),
-            centre: [0, 1, 2]
-                .map(|i| t.output(&format!("centre[{}]", i + 1), "m", &format!("wheel centre in D, {}", axes[i]))),
-            axis: [0, 1, 2]
-                .map(|i| t.output(&format!("axis[{}]", i + 1), "1", &format!("unit spin axis in D, {}", axes[i]))),
-            loaded_radius: t.output("loaded_radius", "m", "distance from the centre to the deck along the lowest point"),
-            cable: CablePorts::declare(t, &axle),
-        };
-        // These are functions of the kinematics at the step's end; the two
-        // integrals (energy_dissipated, spin_kinetic_energy) depend on them only
-        // through the step's integration.
-        let kinematics: Vec<RealRef> = axle.r.iter().chain(&axle.q).chain(&axle.v).chain(&axle.w).copied().collect();
-        let instantaneous = [
-            ports.deflection,
-            ports.vertical_load,
-            ports.longitudinal_force,
-            ports.lateral_force,
-            ports.slip_ratio,
-            ports.slip_angle,
-            ports.spin_rate,
-            ports.in_contact,
-            ports.equivalent_stiffness,
-            ports.elastic_energy,
-            ports.loaded_radius,
-        ];
-        for o in instantaneous.iter().chain(&ports.centre).chain(&ports.axis) {
-            t.feedthrough(*o, &kinematics);
-        }
-        ports
+        PointTirePorts { params, shared: TirePorts::declare(t, LoadFeedthrough::Direct) }
     }
 
-    fn initialize(ports: &TirePorts, values: &mut Values, _t0: f64) -> Result<Self, UnitError> {
+    fn initialize(ports: &PointTirePorts, values: &mut Values, _t0: f64) -> Result<Self, UnitError> {
         let p = ports.params.read(values)?;
-        let k = axle_kinematics(&ports.axle, |r| values.real(r))?;
+        let k = axle_kinematics(&ports.shared.axle, |r| values.real(r))?;
         let axle_spin_rate = Contact::new(&k, p.radius, p.deck_height).axle_spin_rate;
         let unit = Self { spin: p.initial_spin + axle_spin_rate, dissipated: 0.0, p };
-        let cable = ports.cable.load(|r| values.real(r))?;
+        let cable = ports.shared.cable.load(|r| values.real(r))?;
         unit.write(ports, values, &k, cable);
         Ok(unit)
     }
 
-    fn step(&mut self, ports: &TirePorts, io: &mut StepIo<'_>) -> Result<(), UnitError> {
+    fn step(&mut self, ports: &PointTirePorts, io: &mut StepIo<'_>) -> Result<(), UnitError> {
         let n = (io.h / self.p.max_substep).ceil().max(1.0);
         let h = io.h / n;
         let mut end = None;
         for i in 1..=n as u64 {
             let tau = if i == n as u64 { io.h } else { i as f64 * h };
-            let k = axle_kinematics(&ports.axle, |r| io.input_at(r, tau))?;
-            let (_, m_cable) = ports.cable.load(|r| io.input_at(r, tau))?;
+            let k = axle_kinematics(&ports.shared.axle, |r| io.input_at(r, tau))?;
+            let (_, m_cable) = ports.shared.cable.load(|r| io.input_at(r, tau))?;
             let axis = k.q * Vector3::y();
             self.substep(&k, h, m_cable.dot(&axis));
             end = Some(k);
         }
         let k = end.expect("at least one sub-step");
-        let cable = ports.cable.load(|r| io.input_at(r, io.h))?;
+        let cable = ports.shared.cable.load(|r| io.input_at(r, io.h))?;
         self.write(ports, io.values, &k, cable);
         Ok(())
     }

@@ -1,9 +1,23 @@
 //! The tire's elastic normal load as a function of its deflection `delta` (m),
 //! the depth of the undeformed wheel circle's lowest point below the deck.
 //!
-//! Two laws (parameter `stiffness_model`):
+//! Three laws (parameter `stiffness_model`):
 //!
-//! - 0, pressure footprint (an engineering estimate): the deck carries the
+//! - 0, data book (the default): the lowest-order polynomial through the
+//!   origin and the sheet's two static points at rated pressure, (rated
+//!   deflection, rated load) and (bottoming deflection, bottoming load),
+//!   `F = a delta + b delta^2`, so the tire carries what its data book says
+//!   at both points exactly ([`VerticalLaw::through_data_book`]). Other
+//!   pressures scale the load by `(p + p_c) / (p_rated + p_c)`: the load of
+//!   an aircraft tire grows with the inflation pressure plus a carcass
+//!   share p_c (Smiley and Horne, NASA TR R-64, 1960, whose vertical-force
+//!   formula carries `p + p_r`, p_r about 0.08 of the rated pressure for
+//!   type VII tires); tailhook takes p_c = 0.08 p_rated [S/E: the form is
+//!   theirs, the figure as recalled, not checked against the report's text
+//!   here]. At rated pressure the factor is 1 whatever p_c is. Beyond the
+//!   bottoming deflection the polynomial continues (the rim is not
+//!   modelled by a point tire).
+//! - 2, pressure footprint (an engineering estimate): the deck carries the
 //!   inflation pressure over the footprint, and the footprint is the ellipse
 //!   whose axes are the chords the deck plane cuts from the undeformed tire,
 //!   length `l = 2 sqrt(D delta - delta^2)` (D = 2 R0, the outer diameter) and
@@ -28,6 +42,13 @@ use std::f64::consts::PI;
 /// small-deflection limit there.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub enum VerticalLaw {
+    /// F = a delta + b delta^2 through the data book's two points.
+    DataBook {
+        /// Linear coefficient a, N/m.
+        linear: f64,
+        /// Quadratic coefficient b, N/m2.
+        quadratic: f64,
+    },
     /// Inflation pressure times elliptic footprint area, plus a carcass term.
     PressureFootprint {
         /// Inflation pressure (gauge), Pa.
@@ -68,7 +89,32 @@ fn gauss_legendre(a: f64, b: f64, f: impl Fn(f64) -> f64) -> f64 {
     half * sum
 }
 
+/// The carcass's share of the load as an equivalent pressure, over the
+/// rated pressure, 1 (Smiley and Horne's p_r / p_rated for type VII tires).
+pub const CARCASS_PRESSURE_SHARE: f64 = 0.08;
+
 impl VerticalLaw {
+    /// The data-book law of `sheet` at gauge pressure `pressure` (Pa), or
+    /// the message saying why the sheet's two points admit no law that
+    /// stiffens monotonically from the origin (a < 0 or b < 0).
+    pub fn through_data_book(sheet: &tailhook_tire_template::DataBookTire, pressure: f64) -> Result<Self, String> {
+        let (d1, f1) = (sheet.rated_deflection(), sheet.rated_load);
+        let (d2, f2) = (sheet.bottoming_deflection(), sheet.bottoming_load);
+        // a + b d = F / d at both points.
+        let quadratic = (f2 / d2 - f1 / d1) / (d2 - d1);
+        let linear = f1 / d1 - quadratic * d1;
+        if linear <= 0.0 || quadratic < 0.0 {
+            return Err(format!(
+                "the sheet's points ({d1:.4} m, {f1:.0} N) and ({d2:.4} m, {f2:.0} N) give F = a delta + b delta^2 \
+                 with a = {linear:.4e} N/m, b = {quadratic:.4e} N/m2: expected a > 0 and b >= 0 (a tire that \
+                 stiffens as it deflects)"
+            ));
+        }
+        let p_c = CARCASS_PRESSURE_SHARE * sheet.rated_pressure;
+        let scale = (pressure + p_c) / (sheet.rated_pressure + p_c);
+        Ok(Self::DataBook { linear: scale * linear, quadratic: scale * quadratic })
+    }
+
     /// Footprint length and width (m) of the pressure law at deflection `delta`.
     pub fn footprint(diameter: f64, width: f64, delta: f64) -> (f64, f64) {
         if delta <= 0.0 {
@@ -88,6 +134,7 @@ impl VerticalLaw {
                 pressure * (PI / 4.0) * l * w + carcass_stiffness * delta
             }
             Self::Linear { stiffness } => stiffness * delta,
+            Self::DataBook { linear, quadratic } => (linear + quadratic * delta) * delta,
         }
     }
 
@@ -112,6 +159,7 @@ impl VerticalLaw {
                 pressure * area_rate + carcass_stiffness
             }
             Self::Linear { stiffness } => stiffness,
+            Self::DataBook { linear, quadratic } => linear + 2.0 * quadratic * delta.max(0.0),
         }
     }
 
@@ -142,6 +190,7 @@ impl VerticalLaw {
                 pressure * area_integral + 0.5 * carcass_stiffness * delta * delta
             }
             Self::Linear { stiffness } => 0.5 * stiffness * delta * delta,
+            Self::DataBook { linear, quadratic } => (0.5 * linear + quadratic * delta / 3.0) * delta * delta,
         }
     }
 }
@@ -189,7 +238,8 @@ mod tests {
     /// error is ~ (1e-6 / 0.05)^2), in both regimes of the chords.
     #[test]
     fn stiffness_and_energy_are_consistent_with_load() {
-        let laws = [MAIN, VerticalLaw::Linear { stiffness: 2.2e6 }];
+        let sheet = VerticalLaw::through_data_book(&tailhook_tire_template::DataBookTire::default(), 1.69e6).unwrap();
+        let laws = [MAIN, VerticalLaw::Linear { stiffness: 2.2e6 }, sheet];
         for law in laws {
             for delta in [0.01, 0.063, 0.12, 0.2, 0.3] {
                 let e = 1e-6;
@@ -203,6 +253,25 @@ mod tests {
         let full = 2.4e6 * PI / 4.0 * 0.762 * 0.292;
         assert!((MAIN.load(0.5) / full - 1.0).abs() < 1e-12);
         assert_eq!(MAIN.stiffness(0.5), 0.0);
+    }
+
+    /// The data-book law passes through both sheet points of the main tire
+    /// at rated pressure to rounding (1e-12), and at 2.4 MPa scales both by
+    /// (2.4 + 0.135) / (1.689 + 0.135) MPa.
+    #[test]
+    fn data_book_law_passes_through_the_sheet() {
+        let t = tailhook_tire_template::DataBookTire::default();
+        let law = VerticalLaw::through_data_book(&t, t.rated_pressure).unwrap();
+        assert!((law.load(t.rated_deflection()) / t.rated_load - 1.0).abs() < 1e-12);
+        assert!((law.load(t.bottoming_deflection()) / t.bottoming_load - 1.0).abs() < 1e-12);
+        let hot = VerticalLaw::through_data_book(&t, 2.4e6).unwrap();
+        let p_c = 0.08 * t.rated_pressure;
+        let expected = (2.4e6 + p_c) / (t.rated_pressure + p_c);
+        assert!((hot.load(0.05) / law.load(0.05) / expected - 1.0).abs() < 1e-12);
+        // A sheet whose bottoming point lies below the rated secant is refused.
+        let mut odd = t;
+        odd.bottoming_load = 1.05 * t.rated_load;
+        assert!(VerticalLaw::through_data_book(&odd, t.rated_pressure).unwrap_err().contains("expected a > 0"));
     }
 
     #[test]

@@ -9,13 +9,23 @@ use tailhook_interfaces::Unit;
 use tailhook_interfaces::export::Description;
 use tailhook_tire::TirePoint;
 
-/// Defaults of the unit (30x11.5-14.5 main tire).
-const R0: f64 = 0.381;
+/// Defaults of the unit (the 30x11.5-14.5 main tire's data book): outer
+/// radius 29.75 in / 2.
+const R0: f64 = 0.377_825;
+const MU: f64 = 0.7;
+const INERTIA: f64 = 4.75;
+/// The pressure-footprint law's hand case (vertical.rs): 30 in x 11.5 in at 2.4 MPa.
 const DIAMETER: f64 = 0.762;
 const WIDTH: f64 = 0.292;
 const PRESSURE: f64 = 2.4e6;
-const MU: f64 = 0.7;
-const INERTIA: f64 = 3.0;
+
+/// Selects the pressure-footprint law on the hand case's tire.
+fn footprint_law(h: &mut Harness) {
+    h.set_integer("stiffness_model", 2);
+    h.set("outside_diameter", DIAMETER);
+    h.set("section_width", WIDTH);
+    h.set("inflation_pressure", PRESSURE);
+}
 
 /// A level axle (spin axis +y) with its centre `delta` below the free-tire height.
 fn level(h: &mut Harness, delta: f64, v: Vector3<f64>) {
@@ -38,20 +48,32 @@ fn model_description_is_valid() {
     }
 }
 
-/// Vertical load through the unit at delta = 0.05 m, no motion: the hand value
-/// 156 487.19 N (see vertical.rs), to 1e-9 relative (rounding only); the
-/// equivalent stiffness before touchdown is p pi sqrt(D W).
+/// Vertical load through the unit: the default (data-book) law carries the
+/// sheet's rated load at its rated loaded radius and the bottoming load at
+/// the bottoming radius (1e-9: rounding of the inch conversions only); the
+/// footprint law at delta = 0.05 m gives the hand value 156 487.19 N (see
+/// vertical.rs) and, before touchdown, the stiffness p pi sqrt(D W).
 #[test]
 fn vertical_load_law_through_the_unit() {
+    const LBF: f64 = 4.448_221_615_260_5;
+    for (radius, load) in [(0.3175, 25_000.0 * LBF), (0.264_16, 75_000.0 * LBF)] {
+        let mut sheet = Harness::new();
+        sheet.set_axle(Vector3::new(0.0, 0.0, radius), UnitQuaternion::identity(), Vector3::zeros(), Vector3::zeros());
+        sheet.initialize().unwrap();
+        assert!((sheet.get("vertical_load") / load - 1.0).abs() < 1e-9, "{radius}: {}", sheet.get("vertical_load"));
+        assert!((sheet.get("loaded_radius") - radius).abs() < 1e-15);
+    }
     let mut h = Harness::new();
-    level(&mut h, 0.05, Vector3::zeros());
+    footprint_law(&mut h);
+    h.set_axle(Vector3::new(0.0, 0.0, 0.381 - 0.05), UnitQuaternion::identity(), Vector3::zeros(), Vector3::zeros());
     h.initialize().unwrap();
     assert_eq!(h.get("in_contact"), 1.0);
     assert!((h.get("vertical_load") / 156_487.192_322 - 1.0).abs() < 1e-9);
     assert!((h.get("axle.f[3]") - h.get("vertical_load")).abs() < 1e-9);
-    assert!((h.get("loaded_radius") - (R0 - 0.05)).abs() < 1e-15);
+    assert!((h.get("loaded_radius") - (0.381 - 0.05)).abs() < 1e-15);
 
     let mut air = Harness::new();
+    footprint_law(&mut air);
     level(&mut air, -0.1, Vector3::zeros());
     air.initialize().unwrap();
     let k0 = PRESSURE * std::f64::consts::PI * (DIAMETER * WIDTH).sqrt();
@@ -62,6 +84,7 @@ fn vertical_load_law_through_the_unit() {
     // Linear law: F = k_v delta.
     let mut lin = Harness::new();
     lin.set_integer("stiffness_model", 1);
+    lin.set("vertical_stiffness", 2.2e6);
     level(&mut lin, 0.063, Vector3::zeros());
     lin.initialize().unwrap();
     assert!((lin.get("vertical_load") - 2.2e6 * 0.063).abs() < 1e-6);
@@ -76,14 +99,14 @@ struct SpinUp {
     t_spun: Option<f64>,
 }
 
-/// Rolls at constant `speed` with the axle height held (delta = 0.025 m,
-/// F_z about 84 kN), from a non-rotating wheel, for `duration` in macro
+/// Rolls at constant `speed` with the axle height held (delta = 0.045 m,
+/// F_z about 69 kN on the data-book law), from a non-rotating wheel, for `duration` in macro
 /// steps `dt`. Axle work and angular impulse are summed from the outputs
 /// at each macro step's end, as a master would see them.
 fn spin_up(speed: f64, dt: f64, duration: f64, max_substep: f64) -> SpinUp {
     let mut h = Harness::new();
     h.set("max_substep", max_substep);
-    level(&mut h, 0.025, Vector3::new(speed, 0.0, 0.0));
+    level(&mut h, 0.045, Vector3::new(speed, 0.0, 0.0));
     h.initialize().unwrap();
     assert_eq!(h.get("slip_ratio"), -1.0);
     assert!(h.get("longitudinal_force") < 0.0, "a non-rotating wheel is dragged");
@@ -263,10 +286,10 @@ fn energy_balance_at_touchdown() {
 #[test]
 fn bad_parameters_are_refused_by_name() {
     let cases: [(&str, f64); 16] = [
-        ("radius", 0.0),
-        ("radius", -0.3),
-        ("width", 0.0),
-        ("width", 0.8),
+        ("outside_diameter", 0.0),
+        ("outside_diameter", -0.6),
+        ("section_width", 0.0),
+        ("section_width", 0.8),
         ("inflation_pressure", -1e5),
         ("carcass_stiffness", -1.0),
         ("vertical_damping", -1.0),
@@ -287,7 +310,7 @@ fn bad_parameters_are_refused_by_name() {
         assert!(err.contains(&format!("\"{name}\"")), "{name} = {value}: {err}");
     }
     let mut h = Harness::new();
-    h.set_integer("stiffness_model", 2);
+    h.set_integer("stiffness_model", 3);
     assert!(h.initialize().unwrap_err().message.contains("\"stiffness_model\""));
     let mut h = Harness::new();
     h.set_integer("stiffness_model", 1);
@@ -365,7 +388,7 @@ fn cable_load_passes_to_the_axle_and_its_axial_torque_spins_the_wheel() {
     h.set_vec3("cable.m", transverse + torque * axis);
     h.initialize().unwrap();
     assert!((h.vec3("cable.r") - r).norm() < 1e-12 && (h.vec3("cable.v") - v).norm() < 1e-12);
-    assert_eq!(h.get("cable.outer_radius[1]"), R0);
+    assert!((h.get("cable.outer_radius[1]") - R0).abs() < 1e-15);
     assert_eq!(h.get("in_contact"), 0.0);
     let inertia = h.get("wheel_inertia");
     let dt = 1e-3;
