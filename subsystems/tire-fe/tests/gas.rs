@@ -33,6 +33,9 @@ fn symmetric_volume(model: &Model, centre: &Vector3<f64>) -> f64 {
     0.5 * n * (TAU / n).sin() * sum.abs()
 }
 
+/// The default inflation pressure: the main tire's rated 245 psi, Pa.
+const P0: f64 = 245.0 * 6_894.757_293_168;
+
 fn inflated(exponent: f64) -> (Harness, Kinematics) {
     let mut h = Harness::new();
     h.set("gas_polytropic_exponent", exponent);
@@ -60,7 +63,7 @@ fn cavity_volume_matches_closed_form() {
     let v = h.get("cavity_volume");
     println!("cavity volume {v:.6e} m3, closed form {exact:.6e} m3");
     assert!((v / exact - 1.0).abs() < 1e-9, "{v} vs {exact}");
-    assert!((h.get("gas_pressure") / 2.4e6 - 1.0).abs() < 1e-9);
+    assert!((h.get("gas_pressure") / P0 - 1.0).abs() < 1e-9);
 }
 
 /// Squeeze: the carcass nodes pushed 10 mm towards the axis (tread and rim
@@ -87,11 +90,11 @@ fn squeezed_cavity_follows_the_gas_law() {
         model.forces(&k, model.stable_step).unwrap();
         let (v, p) = (model.eval.volume, model.eval.pressure);
         let ambient = 101_325.0;
-        let law = (2.4e6 + ambient) * (v0 / v).powf(n) - ambient;
+        let law = (P0 + ambient) * (v0 / v).powf(n) - ambient;
         println!("n {n}: V {v0:.5e} -> {v:.5e} m3, p {p:.5e} Pa, gas law {law:.5e} Pa");
         assert!((v / exact - 1.0).abs() < 1e-9, "volume {v} vs {exact}");
         assert!(v < 0.95 * v0, "a real squeeze");
         assert!((p / law - 1.0).abs() < 1e-9, "pressure {p} vs {law}");
-        assert!(p > 1.05 * 2.4e6);
+        assert!(p > 1.05 * P0);
     }
 }

@@ -43,12 +43,19 @@ fn refused(set: impl FnOnce(&mut Harness)) -> String {
 
 #[test]
 fn bad_parameters_name_the_parameter() {
-    let m = refused(|h| h.set("rim_radius", 0.4));
-    assert!(m.contains("\"rim_radius\"") && m.contains("below the tire's radius"), "{m}");
-    let m = refused(|h| h.set("rim_radius", 0.37));
-    assert!(m.contains("\"rim_radius\"") && m.contains("section height"), "{m}");
+    let m = refused(|h| h.set("rim_diameter", 0.8));
+    assert!(m.contains("\"rim_diameter\"") && m.contains("below outside_diameter"), "{m}");
+    // A rim so large the crown's rubber does not fit the section: the
+    // flange tips move up with it, so the data book's bottoming radius is
+    // refused first, naming the sheet's row.
+    let m = refused(|h| h.set("rim_diameter", 0.6));
+    assert!(m.contains("\"loaded_radius_bottoming\"") && m.contains("flange"), "{m}");
+    let m = refused(|h| h.set("tread_thickness", 0.08));
+    assert!(m.contains("\"rim_diameter\"") && m.contains("section height"), "{m}");
     let m = refused(|h| h.set("rim_width", 0.3));
     assert!(m.contains("\"rim_width\""), "{m}");
+    let m = refused(|h| h.set("wheel_inertia", 1.0));
+    assert!(m.contains("\"wheel_inertia\"") && m.contains("meshed tire"), "{m}");
     for nu in [0.5, 0.6] {
         let m = refused(|h| h.set("poisson_ratio", nu));
         assert!(m.contains("\"poisson_ratio\"") && m.contains("< 0.5"), "{m}");

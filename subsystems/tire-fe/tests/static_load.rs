@@ -1,22 +1,24 @@
-//! Static vertical load-deflection and footprint of the default tire
-//! (30x11.5-14.5 at 2.4 MPa), against `tire-point`'s two vertical laws.
+//! Static vertical load-deflection and footprint of the FE tire against its
+//! data book: the 30x11.5-14.5 (the default) and the 22x6.6-10 (its set in
+//! scenarios/tires/), each at its rated pressure, pressed to the sheet's
+//! rated and bottoming loads.
 
 mod common;
 
 use common::Harness;
 use nalgebra::Vector3;
-use tailhook_interfaces::harness::UnitHarness;
-use tailhook_tire::TirePoint;
 
-/// Rated load, N: `tire-point`'s linear law, rated load over rated
-/// deflection, 2.2e6 N/m at the 63 mm of docs/parameters.md ("Tires").
-const RATED_LOAD: f64 = 2.2e6 * 0.063;
-const RIM_RADIUS: f64 = 0.184;
+/// The main tire's sheet (docs/parameters.md "Tires"): rated load 25 000
+/// lbf at 245 psi, loaded radius 12.5 in; bottoming 75 000 lbf at 10.4 in.
+const RATED_LOAD: f64 = 25_000.0 * 4.448_221_615_260_5;
+const BOTTOMING_LOAD: f64 = 75_000.0 * 4.448_221_615_260_5;
+const P0: f64 = 245.0 * 6_894.757_293_168;
+const RIM_RADIUS: f64 = 0.5 * 14.5 * 0.0254;
 
 struct Curve {
     /// (deflection m, vertical load N, axle force z N, contact pressure Pa,
-    /// gas pressure Pa, load-weighted contact pressure Pa)
-    points: Vec<[f64; 6]>,
+    /// gas pressure Pa, load-weighted contact pressure Pa, loaded radius m)
+    points: Vec<[f64; 7]>,
     inflated_radius: f64,
     /// Axle height at the end, m.
     final_height: f64,
@@ -28,13 +30,16 @@ struct Curve {
     energy: f64,
 }
 
-/// Lowers the axle at 0.25 m/s from 3 mm above the tire's touch to 85 mm of
-/// deflection. Quasi-static: the tire's own dynamics (first vertical mode
+/// Lowers the axle at 0.25 m/s from a few mm above the tire's touch to
+/// `depth` of deflection, with the parameters `set` (a data-book set). Quasi-static: the tire's own dynamics (first vertical mode
 /// about 50 Hz) are much faster than the 0.35 s loading, so the axle force
 /// and the deck's load agree within a few percent (checked below).
-fn lowering() -> Curve {
+fn lowering(set: &[(&str, f64)], depth: f64) -> Curve {
     let mut h = Harness::new();
-    let z0 = 0.391;
+    for (name, x) in set {
+        h.set(name, *x);
+    }
+    let z0 = 0.5 * h.get("outside_diameter") + 0.013;
     h.set_level_axle(0.0, z0, Vector3::zeros());
     h.initialize().unwrap();
     let r_inf = h.get("inflated_radius");
@@ -43,7 +48,7 @@ fn lowering() -> Curve {
     let mut points = Vec::new();
     let mut work = 0.0;
     let mut previous = h.get("axle.f[3]");
-    while h.get("deflection") < 0.085 {
+    while h.get("deflection") < depth {
         let z = z0 - speed * h.inner.t;
         h.set_vec3("axle.r", Vector3::new(0.0, 0.0, z));
         h.set_vec3("axle.v", Vector3::new(0.0, 0.0, -speed));
@@ -60,6 +65,7 @@ fn lowering() -> Curve {
                 h.get("contact_pressure"),
                 h.get("gas_pressure"),
                 h.get("contact_pressure_weighted"),
+                h.get("loaded_radius"),
             ]);
         }
     }
@@ -75,57 +81,49 @@ fn at(c: &Curve, delta: f64, column: usize) -> f64 {
     near.iter().sum::<f64>() / near.len() as f64
 }
 
-fn tire_point(delta: f64, linear: bool) -> f64 {
-    let mut h = UnitHarness::<TirePoint>::new();
-    if linear {
-        h.set_integer("stiffness_model", 1);
-    }
-    h.set("axle.q[1]", 1.0);
-    h.set("axle.r[3]", 0.381 - delta);
-    h.initialize().unwrap();
-    h.get("vertical_load")
+/// Loaded radius where the vertical load first reaches `load`, interpolated
+/// between the two samples around it, m.
+fn loaded_radius_at(c: &Curve, load: f64) -> f64 {
+    let i = c.points.iter().position(|p| p[1] >= load).expect("the press reaches the load");
+    let (a, b) = (c.points[i - 1], c.points[i]);
+    a[6] + (b[6] - a[6]) * (load - a[1]) / (b[1] - a[1])
 }
 
+/// The issue's check: pressed at its rated pressure, the FE tire carries the
+/// rated load at the sheet's loaded radius and the bottoming load at the
+/// bottoming radius, each within 5 % (measured 1.0 % and 4.4 %: the coarse
+/// mesh is a little soft, and the crown rubber compresses by about 9 mm
+/// before the wall meets the flange tips).
 #[test]
+#[ignore = "slow (25 s): the full suite runs it, cargo test --release --workspace -- --include-ignored"]
 fn load_deflection_and_footprint() {
-    let c = lowering();
+    let c = lowering(&[], 0.135);
+    let rated_radius = loaded_radius_at(&c, RATED_LOAD);
+    let bottoming_radius = loaded_radius_at(&c, BOTTOMING_LOAD);
+    println!(
+        "main tire: rated load at {rated_radius:.4} m (sheet 0.3175), bottoming load at {bottoming_radius:.4} m \
+         (sheet 0.2642)"
+    );
+    assert!((rated_radius / 0.3175 - 1.0).abs() < 0.05, "rated loaded radius {rated_radius}");
+    assert!((bottoming_radius / 0.264_16 - 1.0).abs() < 0.05, "bottoming loaded radius {bottoming_radius}");
     let height = c.inflated_radius - RIM_RADIUS;
     println!("inflated radius {:.4} m, section height {height:.4} m", c.inflated_radius);
-    println!("deflection  FE load   axle Fz   tire-point pressure law   linear law   contact p   gas p");
-    for d in [0.01, 0.02, 0.03, 0.04, 0.05, 0.06, 0.063, 0.07, 0.08] {
+    println!("deflection  FE load   axle Fz   contact p   gas p");
+    for d in [0.01, 0.02, 0.03, 0.04, 0.05, 0.06, 0.07, 0.08, 0.1, 0.12] {
         println!(
-            "{:.3} m  {:8.0} N {:8.0} N  {:8.0} N  {:8.0} N  {:.3e} Pa {:.4e} Pa",
-            d,
+            "{d:.3} m  {:8.0} N {:8.0} N  {:.3e} Pa {:.4e} Pa",
             at(&c, d, 1),
             at(&c, d, 2),
-            tire_point(d, false),
-            tire_point(d, true),
             at(&c, d, 3),
             at(&c, d, 4)
         );
     }
-    // Deflection at the rated load: first crossing of the smoothed curve.
-    let rated = (10..85)
-        .map(|mm| mm as f64 * 1e-3)
-        .find(|&d| at(&c, d, 1) >= RATED_LOAD)
-        .expect("the tire reaches the rated load within 85 mm");
+    let rated = c.points.iter().find(|p| p[1] >= RATED_LOAD).expect("rated load reached")[0];
     let fraction = rated / height;
     println!("rated load {RATED_LOAD:.0} N at {rated:.3} m = {:.1} % of the section height", 100.0 * fraction);
-    // Data sheet: 32-35 % at rated load. The default parameters reach
-    // 35-37 % (see the closing note): the band asserted is 30-40 %, so a
-    // change that moves the stiffness by more than about 15 % fails here.
-    assert!((0.30..0.40).contains(&fraction), "deflection {:.1} % of the section height", 100.0 * fraction);
-    // Softer than the pressure-footprint law at every deflection (its
-    // geometric chords overestimate the footprint, tire-point's docs say),
-    // and within 25 % of the linear law (rated load / rated deflection) over
-    // the range around the rated deflection, 50-70 mm (below it the FE curve is
-    // progressive, as measured tire curves are, and the linear law is not).
     for d in [0.05, 0.06, 0.07] {
-        let fe = at(&c, d, 1);
-        assert!(fe < tire_point(d, false), "{d}: FE {fe} above the pressure law");
-        let linear = tire_point(d, true);
-        assert!((fe / linear - 1.0).abs() < 0.25, "{d}: FE {fe} vs linear {linear}");
         // Quasi-static: the axle sees the deck's load within 5 %.
+        let fe = at(&c, d, 1);
         assert!((at(&c, d, 2) / fe - 1.0).abs() < 0.05, "{d}: axle {} vs deck {fe}", at(&c, d, 2));
     }
     // Footprint: mean contact pressure over the nodes' tributary area
@@ -133,8 +131,8 @@ fn load_deflection_and_footprint() {
     // tributary area for every node touching, which overstates the area by
     // about half a cell at each edge, so the mean sits below the inflation
     // pressure; a membrane tire would be near 1, a stiff carcass above.
-    let ratio = at(&c, rated, 3) / 2.4e6;
-    let weighted = at(&c, rated, 5) / 2.4e6;
+    let ratio = at(&c, rated, 3) / P0;
+    let weighted = at(&c, rated, 5) / P0;
     println!(
         "footprint pressure at rated load over the inflation pressure: mean {ratio:.2}, load-weighted {weighted:.2}"
     );
@@ -143,7 +141,7 @@ fn load_deflection_and_footprint() {
     // the inflation pressure (the carcass and tread add their own share).
     assert!((0.8..1.5).contains(&weighted), "load-weighted footprint pressure ratio {weighted}");
     // The cavity is squeezed by a few percent at most: pressure rise 2-6 %.
-    let rise = at(&c, rated, 4) / 2.4e6 - 1.0;
+    let rise = at(&c, rated, 4) / P0 - 1.0;
     assert!((0.0..0.08).contains(&rise), "gas pressure rise {rise}");
     // Loaded profile (10 degree points from forward, turning down): the
     // lowest point (k = 10) lies on the deck to within 3 mm (penalty
@@ -163,4 +161,27 @@ fn load_deflection_and_footprint() {
     println!("axle work {:.1} J, tire energy {:.1} J", c.work, c.energy);
     assert!((c.energy / c.work - 1.0).abs() < 0.005, "energy {} J vs work {} J", c.energy, c.work);
     println!("profile: bottom {bottom:?}, top {top:?}, forward {:?}", c.profile[0]);
+}
+
+/// The nose tire 22x6.6-10 from its set (scenarios/tires/22x6.6-10.toml):
+/// rated and bottoming loads at the sheet's loaded radii (9.4 in, 7.2 in)
+/// within 5 % (measured 0.6 % and 3.7 %).
+#[test]
+#[ignore = "slow (20 s): the full suite runs it, cargo test --release --workspace -- --include-ignored"]
+fn nose_tire_meets_its_data_book() {
+    let text =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../../scenarios/tires/22x6.6-10.toml")).unwrap();
+    let set: Vec<(String, f64)> = text
+        .lines()
+        .filter_map(|l| l.split('#').next()?.split_once('='))
+        .filter_map(|(k, v)| Some((k.trim().to_string(), v.trim().parse::<f64>().ok()?)))
+        .filter(|(k, _)| k != "ply_rating")
+        .collect();
+    let set: Vec<(&str, f64)> = set.iter().map(|(k, v)| (k.as_str(), *v)).collect();
+    let c = lowering(&set, 0.105);
+    let rated = loaded_radius_at(&c, 12_000.0 * 4.448_221_615_260_5);
+    let bottoming = loaded_radius_at(&c, 36_000.0 * 4.448_221_615_260_5);
+    println!("nose tire: rated load at {rated:.4} m (sheet 0.2388), bottoming load at {bottoming:.4} m (sheet 0.1829)");
+    assert!((rated / 0.238_76 - 1.0).abs() < 0.05, "rated loaded radius {rated}");
+    assert!((bottoming / 0.182_88 - 1.0).abs() < 0.05, "bottoming loaded radius {bottoming}");
 }

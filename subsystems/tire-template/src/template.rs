@@ -90,7 +90,7 @@ impl TireTemplate {
             "inflation_pressure",
             self.inflation_pressure,
             self.inflation_pressure > 0.0,
-            "a gauge pressure > 0 in Pa",
+            "a finite gauge pressure > 0 in Pa",
         )?;
         rule("wheel_inertia", self.wheel_inertia, self.wheel_inertia > 0.0, "a positive inertia in kg.m2")?;
         rule(
