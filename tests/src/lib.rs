@@ -201,6 +201,29 @@ pub fn run_text(dir: &Path, text: &str) -> Result<tailhook_master::RunOutcome, t
     tailhook_master::run(&scenario, &tailhook_master::RunOptions { out_dir: dir.join("out"), ..Default::default() })
 }
 
+/// A shipped scenario's text (`relative` to the workspace) with its
+/// `parameter_set` paths made absolute, so a test may edit the text and run
+/// it from a scratch folder.
+pub fn shipped_text(relative: &str) -> String {
+    let file = workspace_root().join(relative);
+    let dir = file.parent().expect("a scenario file has a folder").to_path_buf();
+    let text = std::fs::read_to_string(&file).unwrap_or_else(|e| panic!("{}: {e}", file.display()));
+    let key = "parameter_set = \"";
+    text.lines()
+        .map(|line| match line.find(key) {
+            Some(i) => {
+                let rest = &line[i + key.len()..];
+                let end = rest.find('"').expect("a closed string");
+                let absolute = dir.join(&rest[..end]);
+                format!("{}{key}{}{}", &line[..i], absolute.display(), &rest[end..])
+            }
+            None => line.to_string(),
+        })
+        .collect::<Vec<_>>()
+        .join("\n")
+        + "\n"
+}
+
 /// Runs a shipped scenario (`relative` to the workspace) with `edits`
 /// (dotted keys, as `--set` takes them) in a scratch folder; its
 /// summary.json, or the refusal or unit failure as text.

@@ -433,7 +433,7 @@ fn physics_units_refuse_non_physical_parameters_at_instantiation() {
         ("gear-oleo", "pressure_low0 = -1.0e5", "pressure_low0"),
         ("gear-oleo", "stroke_max = 0.0", "stroke_max"),
         ("gear-oleo", "volume_low0 = 1.0e-4, volume_high0 = 1.0e-4", "volume"),
-        ("tire-point", "radius = 0.0", "radius"),
+        ("tire-point", "outside_diameter = 0.0", "outside_diameter"),
         ("tire-point", "inflation_pressure = -2.0e6", "inflation_pressure"),
         ("uav-6dof", "\"thrust_direction_body[1]\" = 0.5", "thrust_direction_body"),
         ("uav-6dof", "inertia_yy = -1.0", "inertia"),

@@ -108,7 +108,7 @@ fn static_equilibrium_on_the_gear_matches_the_air_spring_closed_form() {
         f_n = w * (-x_m) / (x_n - x_m);
         f_m = w * x_n / (2.0 * (x_n - x_m));
     }
-    let base = std::fs::read_to_string(workspace_root().join("scenarios/paper/landing_roll_0.toml")).unwrap();
+    let base = tailhook_tests::shipped_text("scenarios/paper/landing_roll_0.toml");
     let mut doc: toml::Table = toml::from_str(&base).unwrap();
     let master = doc["master"].as_table_mut().unwrap();
     master.insert("stop_time".into(), 2.0.into());
@@ -129,6 +129,18 @@ fn static_equilibrium_on_the_gear_matches_the_air_spring_closed_form() {
         ("touchdown_height", 0.381 - d_m),
     ] {
         set(units, "uav", k, v);
+    }
+    // The closed form above is the pressure-footprint law's: run the tires on it.
+    for (tire, diameter, width, pressure) in [
+        ("tire_nlg", 0.5588, 0.168, 2.0e6),
+        ("tire_mlg_left", 0.762, 0.292, 2.4e6),
+        ("tire_mlg_right", 0.762, 0.292, 2.4e6),
+    ] {
+        set(units, tire, "outside_diameter", diameter);
+        set(units, tire, "section_width", width);
+        set(units, tire, "inflation_pressure", pressure);
+        let u = units[tire].as_table_mut().unwrap();
+        u["parameters"].as_table_mut().unwrap().insert("stiffness_model".into(), 2.into());
     }
     set(units, "gear_nlg", "initial_stroke", s_n);
     set(units, "gear_mlg_left", "initial_stroke", s_m);
@@ -166,7 +178,7 @@ parameters = {{ orifice_area_compression = 2.0e-4, orifice_area_extension = 0.8e
 
 [units.tire]
 plugin = "tire-point"
-parameters = {{ radius = 0.381, width = 0.292, inflation_pressure = 2.4e6, stiffness_model = 0, carcass_stiffness = 0.0, vertical_damping = 4000.0 }}
+parameters = {{ outside_diameter = 0.762, section_width = 0.292, inflation_pressure = 2.4e6, stiffness_model = 2, carcass_stiffness = 0.0, vertical_damping = 4000.0 }}
 inputs = {{ "cable.*" = 0.0 }}
 
 [[joins]]

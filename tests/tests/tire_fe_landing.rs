@@ -3,7 +3,7 @@
 //! it runs, and the gear loads of the first impact compare with the point
 //! tire's within stated bands.
 
-use tailhook_tests::{run_text, workspace_root};
+use tailhook_tests::run_text;
 
 /// The first 0.25 s: touchdown, the main gears' peak (about 0.17 s) and
 /// the nose gear's touchdown (about 0.11 s). Two FE tires cost about 35 s of
@@ -23,7 +23,7 @@ signal = "tire_mlg_left.vertical_load"
 "#;
 
 fn run(fe: bool) -> serde_json::Value {
-    let base = std::fs::read_to_string(workspace_root().join("scenarios/paper/landing_roll_0.toml")).unwrap();
+    let base = tailhook_tests::shipped_text("scenarios/paper/landing_roll_0.toml");
     assert!(base.contains("stop_time = 1.0"), "the scenario's stop time moved: update this test");
     let mut text = base.replace("stop_time = 1.0", STOP) + EXTRA_METRICS;
     if fe {
