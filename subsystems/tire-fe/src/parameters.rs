@@ -27,16 +27,16 @@ pub struct TireFeParameters {
     /// radius and rim width from the sheet; `tread_thickness` (m, the
     /// crown's rubber: default 0 takes the bottoming rule,
     /// loaded_radius_bottoming - flange tip radius, 48.3 mm on the main
-    /// tire [C 21]), `sidewall_thickness` (m, 0.018 [C 22]: with the
+    /// tire [C 22]), `sidewall_thickness` (m, 0.018 [C 23]: with the
     /// Rivlin constants, what puts the rated load at the sheet's loaded
     /// radius); counts
     /// `circumferential_elements` (40), `across_elements` (10),
     /// `thickness_elements` (2): the coarse mesh that makes a 1 s landing
     /// cost seconds [E].
     pub mesh: MeshSpec,
-    /// Eq. 11 from `mooney_rivlin_a` (Pa, default 1.05e6 [C 22]: 1.5 times
+    /// Eq. 11 from `mooney_rivlin_a` (Pa, default 1.05e6 [C 23]: 1.5 times
     /// a tread compound's C10 of 0.7 MPa, for the cord-rubber sidewall),
-    /// `mooney_rivlin_b` (Pa, 0.2625e6 [C 22], a quarter of A as before) and
+    /// `mooney_rivlin_b` (Pa, 0.2625e6 [C 23], a quarter of A as before) and
     /// `poisson_ratio` (default 0.49 [E]: rubber is nearer 0.4995; 0.49 is
     /// the reduced bulk modulus that affords a 10x larger step, and the gas,
     /// not the rubber's bulk, carries the load).
@@ -181,9 +181,9 @@ fn table() -> ParameterTable<FeTireInputs> {
             "rubber thickness at the crown (0: loaded_radius_bottoming - flange tip radius)",
             |p| &mut p.tread_thickness,
         ),
-        ("sidewall_thickness", "m", "rubber thickness of the sidewalls [C 22]", |p| &mut p.sidewall_thickness),
-        ("mooney_rivlin_a", "Pa", "Rivlin constant A of seed eq. 11 [C 22]", |p| &mut p.mooney_rivlin_a),
-        ("mooney_rivlin_b", "Pa", "Rivlin constant B of seed eq. 11 [C 22]", |p| &mut p.mooney_rivlin_b),
+        ("sidewall_thickness", "m", "rubber thickness of the sidewalls [C 23]", |p| &mut p.sidewall_thickness),
+        ("mooney_rivlin_a", "Pa", "Rivlin constant A of seed eq. 11 [C 23]", |p| &mut p.mooney_rivlin_a),
+        ("mooney_rivlin_b", "Pa", "Rivlin constant B of seed eq. 11 [C 23]", |p| &mut p.mooney_rivlin_b),
         ("poisson_ratio", "1", "small-strain Poisson's ratio nu of eq. 11 (< 0.5) [E]", |p| &mut p.poisson_ratio),
         ("rubber_density", "kg/m3", "density of the tread and sidewall elements [E]", |p| &mut p.rubber_density),
         ("carcass_meridional_stiffness", "N/m", "carcass membrane stiffness bead to bead [E]", |p| {
