@@ -96,7 +96,7 @@ impl DataBookTire {
     /// The sheet's rows as parameters, named as the fields.
     pub fn table() -> ParameterTable<Self> {
         let mut t = ParameterTable::new();
-        let rows: [(&str, &str, &str, fn(&mut Self) -> &mut f64); 10] = [
+        let rows: [crate::RealRow<Self>; 10] = [
             ("outside_diameter", "m", "data book: outside diameter of the inflated tire (maximum)", |p| {
                 &mut p.outside_diameter
             }),
@@ -216,12 +216,10 @@ mod tests {
 
     #[test]
     fn a_sheet_out_of_order_is_refused_by_name() {
-        let mut t = DataBookTire::default();
-        t.loaded_radius_bottoming = 0.2;
+        let t = DataBookTire { loaded_radius_bottoming: 0.2, ..Default::default() };
         let e = t.check().unwrap_err().message;
         assert!(e.contains("\"loaded_radius_bottoming\"") && e.contains("flange"), "{e}");
-        let mut t = DataBookTire::default();
-        t.bottoming_load = t.rated_load;
+        let t = DataBookTire { bottoming_load: DataBookTire::default().rated_load, ..Default::default() };
         assert!(t.check().unwrap_err().message.contains("\"bottoming_load\""));
     }
 }

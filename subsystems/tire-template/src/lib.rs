@@ -22,6 +22,10 @@ pub mod ports;
 pub mod slip;
 pub mod template;
 
+/// One Real parameter row of a tire's declaration: name, SI unit, what it
+/// is, and the field it fills.
+pub type RealRow<P> = (&'static str, &'static str, &'static str, fn(&mut P) -> &mut f64);
+
 pub use data_book::DataBookTire;
 pub use ports::{LoadFeedthrough, TirePorts, TireReport};
 pub use template::TireTemplate;

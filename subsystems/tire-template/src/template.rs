@@ -58,7 +58,7 @@ impl TireTemplate {
     pub fn table() -> ParameterTable<Self> {
         let mut t = ParameterTable::new();
         t.nest("", DataBookTire::table(), |p: &mut Self| &mut p.data_book);
-        let rows: [(&str, &str, &str, fn(&mut Self) -> &mut f64); 7] = [
+        let rows: [crate::RealRow<Self>; 7] = [
             ("inflation_pressure", "Pa", "inflation pressure, gauge, unloaded", |p| &mut p.inflation_pressure),
             ("wheel_inertia", "kg.m2", "polar moment of inertia of the whole wheel and tire", |p| &mut p.wheel_inertia),
             ("friction_coefficient", "1", "tire-deck friction coefficient", |p| &mut p.friction_coefficient),

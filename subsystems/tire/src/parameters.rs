@@ -100,7 +100,7 @@ fn table() -> ParameterTable<PointTireInputs> {
         "vertical load law: 0 through the data book's rated and bottoming points, 1 linear, 2 pressure x footprint",
         |p: &mut P| &mut p.stiffness_model,
     );
-    let rows: [(&str, &str, &str, fn(&mut P) -> &mut f64); 8] = [
+    let rows: [tailhook_tire_template::RealRow<P>; 8] = [
         ("carcass_stiffness", "N/m", "carcass stiffness added to the footprint law (stiffness_model 2)", |p| {
             &mut p.carcass_stiffness
         }),
