@@ -19,9 +19,9 @@ fn height(t: f64, z0: f64, z_hold: f64) -> (f64, f64) {
     if z > z_hold { (z, -SINK) } else { (z_hold, 0.0) }
 }
 
-/// Samples (t, spin rate, vertical load, axle force z) of a run.
+/// Samples (t, spin rate, vertical load, axle force z, longitudinal force) of a run.
 struct Run {
-    samples: Vec<[f64; 4]>,
+    samples: Vec<[f64; 5]>,
     target_spin: f64,
 }
 
@@ -31,7 +31,11 @@ impl Run {
     }
 
     fn mean_load(&self, from: f64, to: f64) -> f64 {
-        let w: Vec<f64> = self.samples.iter().filter(|s| s[0] > from && s[0] <= to).map(|s| s[2]).collect();
+        self.mean(2, from, to)
+    }
+
+    fn mean(&self, column: usize, from: f64, to: f64) -> f64 {
+        let w: Vec<f64> = self.samples.iter().filter(|s| s[0] > from && s[0] <= to).map(|s| s[column]).collect();
         w.iter().sum::<f64>() / w.len() as f64
     }
 }
@@ -44,7 +48,7 @@ fn drive(
     mut set: impl FnMut(&str, f64),
     mut rate: impl FnMut(&str, f64),
     mut step: impl FnMut() -> Vec<f64>,
-) -> Vec<[f64; 4]> {
+) -> Vec<[f64; 5]> {
     let mut samples = Vec::new();
     let n = (duration / DT).round() as usize;
     for i in 0..n {
@@ -57,7 +61,7 @@ fn drive(
         rate("axle.r[1]", SPEED);
         rate("axle.r[3]", vz);
         let out = step();
-        samples.push([t + DT, out[0], out[1], out[2]]);
+        samples.push([t + DT, out[0], out[1], out[2], out[3]]);
     }
     samples
 }
@@ -107,7 +111,7 @@ fn rolling_at_60_m_s_is_stable_and_spins_up() {
             h.step(DT).expect("stable");
             // Work of the axle on the tire (the tire's load on the axle is f).
             work.set(work.get() - 0.5 * (before + h.vec3("axle.f")).dot(&v) * DT);
-            vec![h.get("spin_rate"), h.get("vertical_load"), h.get("axle.f[3]")]
+            vec![h.get("spin_rate"), h.get("vertical_load"), h.get("axle.f[3]"), h.get("longitudinal_force")]
         },
     );
     let wall = wall.elapsed().as_secs_f64();
@@ -150,17 +154,18 @@ fn rolling_at_60_m_s_is_stable_and_spins_up() {
     // tire-point through the same trajectory, with the FE's mean load (its
     // linear law at the FE's secant stiffness) and the FE's polar inertia.
     let mut tp = UnitHarness::<TirePoint>::new();
+    let r0 = 0.5 * tp.get("outside_diameter");
     tp.set_integer("stiffness_model", 1);
     tp.set("vertical_stiffness", load / deflection);
     tp.set("wheel_inertia", inertia);
     tp.set("axle.q[1]", 1.0);
-    tp.set("axle.r[3]", z0 - (r_inf - 0.381));
+    tp.set("axle.r[3]", z0 - (r_inf - r0));
     tp.set("axle.v[1]", SPEED);
     tp.initialize().unwrap();
-    let offset = r_inf - 0.381;
+    let offset = r_inf - r0;
     let tp_cell = std::cell::RefCell::new(tp);
     let samples = drive(
-        0.2,
+        0.4,
         z0,
         z_hold,
         |n, x| {
@@ -171,10 +176,10 @@ fn rolling_at_60_m_s_is_stable_and_spins_up() {
         || {
             let mut h = tp_cell.borrow_mut();
             h.step(DT).unwrap();
-            vec![h.get("spin_rate"), h.get("vertical_load"), h.get("axle.f[3]")]
+            vec![h.get("spin_rate"), h.get("vertical_load"), h.get("axle.f[3]"), h.get("longitudinal_force")]
         },
     );
-    let tp_run = Run { samples, target_spin: SPEED / (0.381 - deflection / 3.0) };
+    let tp_run = Run { samples, target_spin: SPEED / (r0 - deflection / 3.0) };
     let (t_fe, t_tp) = (run.spun_up() - 0.003, tp_run.spun_up() - 0.003);
     println!(
         "spin-up to 99 % of free rolling after touchdown (t = 3 ms): FE {:.1} ms, tire-point {:.1} ms; \
@@ -187,4 +192,14 @@ fn rolling_at_60_m_s_is_stable_and_spins_up() {
     // the FE adds the tread's shear compliance and the load ripple, so the
     // two agree within a factor 1.5, not exactly.
     assert!((t_fe / t_tp) > 1.0 / 1.5 && (t_fe / t_tp) < 1.5, "FE {t_fe} s vs tire-point {t_tp} s");
+    // Rolling resistance, free rolling after the spin-up: the FE's comes
+    // from its hysteresis (mass and contact damping), tire-point's from its
+    // coefficient f_r = 0.02. The issue asks for the same sign and order of
+    // magnitude: both drag, and their ratios of drag to load lie within a
+    // factor 3 of each other (measured FE 0.035, tire-point 0.020).
+    let fe_ratio = -run.mean(4, 0.3, duration) / run.mean_load(0.3, duration);
+    let tp_ratio = -tp_run.mean(4, 0.3, 0.4) / tp_run.mean_load(0.3, 0.4);
+    println!("rolling resistance (drag / load): FE {fe_ratio:.4}, tire-point {tp_ratio:.4}");
+    assert!(fe_ratio > 0.0 && tp_ratio > 0.0, "both drag: FE {fe_ratio}, tire-point {tp_ratio}");
+    assert!((fe_ratio / tp_ratio).max(tp_ratio / fe_ratio) < 3.0, "FE {fe_ratio} vs tire-point {tp_ratio}");
 }

@@ -38,6 +38,12 @@ pub struct PointTireInputs {
     pub b_y: f64,
     /// `C_y`, lateral shape factor, 0 < C_y <= 2. Default 1.3 [E].
     pub c_y: f64,
+    /// `rolling_resistance` f_r, 1: the footprint's hysteresis as a torque
+    /// `f_r F_z R_e` on the wheel against its spin, so a freely rolling
+    /// tire drags with `f_r F_z`. Default 0.02 [E]: the coefficient usually
+    /// taken for aircraft tires on a hard runway in take-off estimates; the
+    /// FE tire's hysteresis (mass and contact damping) gives its own.
+    pub rolling_resistance: f64,
     /// `max_substep`, s. Default 2e-5: well below the spin-up time constant
     /// (about 1e-3 s at 80 kN, 60 m/s) and the tire's vertical period with
     /// an unsprung mass (about 3e-2 s).
@@ -58,6 +64,7 @@ impl Default for PointTireInputs {
             c_x: 1.9,
             b_y: 8.0,
             c_y: 1.3,
+            rolling_resistance: 0.02,
             max_substep: 2e-5,
         }
     }
@@ -86,6 +93,8 @@ pub struct TireParameters {
     pub deck_height: f64,
     /// Initial relative spin, rad/s.
     pub initial_spin: f64,
+    /// Rolling resistance coefficient f_r, 1.
+    pub rolling_resistance: f64,
     /// Longest sub-step, s.
     pub max_substep: f64,
 }
@@ -100,7 +109,7 @@ fn table() -> ParameterTable<PointTireInputs> {
         "vertical load law: 0 through the data book's rated and bottoming points, 1 linear, 2 pressure x footprint",
         |p: &mut P| &mut p.stiffness_model,
     );
-    let rows: [tailhook_tire_template::RealRow<P>; 8] = [
+    let rows: [tailhook_tire_template::RealRow<P>; 9] = [
         ("carcass_stiffness", "N/m", "carcass stiffness added to the footprint law (stiffness_model 2)", |p| {
             &mut p.carcass_stiffness
         }),
@@ -110,6 +119,12 @@ fn table() -> ParameterTable<PointTireInputs> {
         ("C_x", "1", "longitudinal magic-formula shape factor, 0 < C_x <= 2 [E]", |p| &mut p.c_x),
         ("B_y", "1", "lateral magic-formula stiffness factor, per rad of slip angle [E]", |p| &mut p.b_y),
         ("C_y", "1", "lateral magic-formula shape factor, 0 < C_y <= 2 [E]", |p| &mut p.c_y),
+        (
+            "rolling_resistance",
+            "1",
+            "rolling resistance coefficient: drag over load of a freely rolling tire [E]",
+            |p| &mut p.rolling_resistance,
+        ),
         ("max_substep", "s", "longest internal sub-step of the spin integration and input sampling", |p| {
             &mut p.max_substep
         }),
@@ -205,6 +220,12 @@ impl ParameterPorts {
             bearing_friction_torque: tp.bearing_friction_torque,
             deck_height: tp.deck_height,
             initial_spin: tp.initial_spin,
+            rolling_resistance: checked(
+                p.rolling_resistance,
+                "rolling_resistance",
+                (0.0..0.5).contains(&p.rolling_resistance),
+                "a coefficient 0 <= f_r < 0.5",
+            )?,
             max_substep: checked(p.max_substep, "max_substep", p.max_substep > 0.0, "a positive time step in s")?,
         })
     }

@@ -18,7 +18,9 @@
 //!
 //! Spin: the wheel's absolute spin about its axis is `Omega = omega + w . n_a`
 //! (omega relative to the axle, what the slip sees), with
-//! `I_w dOmega/dt = -R_e F_long - T_b sgn(omega)`: a drag (F_long < 0) on a
+//! `I_w dOmega/dt = -R_e F_long - T_b sgn(omega) - f_r F_z R_e sgn(Omega)`
+//! (the last the rolling resistance, the footprint's hysteresis as a torque
+//! through the tread, so a freely rolling wheel drags with `f_r F_z`): a drag (F_long < 0) on a
 //! wheel rolling forward spins it up towards `omega = v_x / R_e`. Near free
 //! rolling this is stiff (time constant `I_w v / (R_e^2 dF/dkappa)`, about
 //! 1e-3 s at 80 kN and 60 m/s), so each macro step is cut into sub-steps of at
@@ -164,7 +166,16 @@ impl TirePoint {
         let damping_power = (l.normal - l.elastic) * c.deflection_rate;
         let bearing_power = -bearing * mid;
         self.dissipated += h * (slip_power + damping_power + bearing_power);
-        self.spin = omega1 + c.axle_spin_rate;
+        // Rolling resistance, split off after the rest: the footprint's
+        // torque f_r F_z R_e on the wheel against its absolute spin (it acts
+        // through the tread, so the axle takes no reaction), stopping the
+        // spin but never reversing it; what it takes from the spin energy is
+        // booked as dissipated, exactly.
+        let spin1 = omega1 + c.axle_spin_rate;
+        let stop = p.rolling_resistance * l.normal * r_e * h / inertia;
+        let spin2 = if spin1.abs() <= stop { 0.0 } else { spin1 - stop.copysign(spin1) };
+        self.dissipated += 0.5 * inertia * (spin1 * spin1 - spin2 * spin2);
+        self.spin = spin2;
     }
 
     /// Writes every output for the kinematics `k`.

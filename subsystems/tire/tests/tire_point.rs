@@ -106,6 +106,9 @@ struct SpinUp {
 fn spin_up(speed: f64, dt: f64, duration: f64, max_substep: f64) -> SpinUp {
     let mut h = Harness::new();
     h.set("max_substep", max_substep);
+    // The spin integration alone: no rolling resistance, so the spin's
+    // limit is free rolling exactly.
+    h.set("rolling_resistance", 0.0);
     level(&mut h, 0.045, Vector3::new(speed, 0.0, 0.0));
     h.initialize().unwrap();
     assert_eq!(h.get("slip_ratio"), -1.0);
@@ -177,11 +180,13 @@ fn spin_integration_is_stable_and_step_independent() {
     assert!((a / b - 1.0).abs() < 1e-3);
 }
 
-/// A wheel rolling freely (omega = v / R_e) at steady state: |F_long| below
-/// 1 % of mu F_z (it is zero to rounding here), and its spin holds.
+/// A wheel rolling freely (omega = v / R_e) at steady state without rolling
+/// resistance: |F_long| below 1 % of mu F_z (it is zero to rounding here),
+/// and its spin holds.
 #[test]
 fn free_rolling_wheel_has_no_drag() {
     let mut h = Harness::new();
+    h.set("rolling_resistance", 0.0);
     let delta = 0.03;
     h.set("initial_spin", 60.0 / (R0 - delta / 3.0));
     level(&mut h, delta, Vector3::new(60.0, 0.0, 0.0));
@@ -193,6 +198,33 @@ fn free_rolling_wheel_has_no_drag() {
     println!("free rolling: F_long {f:.3e} N at F_z {fz:.0} N");
     assert!(f.abs() < 1e-2 * MU * fz);
     assert!((h.get("spin_rate") * (R0 - delta / 3.0) / 60.0 - 1.0).abs() < 1e-9);
+}
+
+/// With the default rolling resistance f_r = 0.02, the steady rolling wheel
+/// drags with f_r F_z (the tread's force balances the footprint torque
+/// f_r F_z R_e): to 1 % (measured 0.45 %: the output is sampled after the
+/// last sub-step's rolling-resistance decrement, which the slip has not
+/// answered yet), and the energy it dissipates per second is the drag's
+/// power f_r F_z v to 1e-3.
+#[test]
+fn rolling_resistance_drags_with_f_r_times_the_load() {
+    let mut h = Harness::new();
+    let delta = 0.03;
+    h.set("initial_spin", 60.0 / (R0 - delta / 3.0));
+    level(&mut h, delta, Vector3::new(60.0, 0.0, 0.0));
+    h.initialize().unwrap();
+    for _ in 0..100 {
+        h.step(1e-3).unwrap();
+    }
+    let e0 = h.get("energy_dissipated");
+    for _ in 0..100 {
+        h.step(1e-3).unwrap();
+    }
+    let (f, fz) = (h.get("longitudinal_force"), h.get("vertical_load"));
+    println!("rolling resistance: F_long {f:.1} N at F_z {fz:.0} N, ratio {:.5}", -f / fz);
+    assert!((-f / fz / 0.02 - 1.0).abs() < 1e-2, "F_long {f}, F_z {fz}");
+    let power = (h.get("energy_dissipated") - e0) / 0.1;
+    assert!((power / (0.02 * fz * 60.0) - 1.0).abs() < 1e-3, "dissipation {power} W");
 }
 
 /// A wheel sliding left (v_y = +3 m/s at 60 m/s, rolling freely) gets a force
