@@ -31,8 +31,8 @@ fn point_tire_meets_both_data_books() {
 }
 
 /// tire-fe on the same sets: each loaded radius within 5 % of the sheet
-/// (the figure; measured main -1.0 % / -4.4 %, nose +0.65 % /
-/// +3.7 %, docs/calibration.md entries 22 and 23).
+/// (the figure; measured main -2.1 % / -4.1 %, nose +0.5 % /
+/// +3.6 %, docs/calibration.md entries 22 and 23).
 #[test]
 #[ignore = "slow (40 s): the full suite runs it, cargo test --release --workspace -- --include-ignored"]
 fn fe_tire_meets_both_data_books() {

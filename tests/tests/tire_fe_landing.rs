@@ -33,10 +33,10 @@ fn run(fe: bool) -> serde_json::Value {
         text = text.replace(old, new);
     }
     if fe {
-        for side in ["left", "right"] {
-            let point = format!("[units.tire_mlg_{side}]\nplugin = \"tire-point\"");
-            assert!(text.contains(&point), "the scenario's {side} main tire moved: update this test");
-            text = text.replace(&point, &format!("[units.tire_mlg_{side}]\nplugin = \"tire-fe\""));
+        for tire in ["nlg", "mlg_left", "mlg_right"] {
+            let point = format!("[units.tire_{tire}]\nplugin = \"tire-point\"");
+            assert!(text.contains(&point), "the scenario's tire {tire} moved: update this test");
+            text = text.replace(&point, &format!("[units.tire_{tire}]\nplugin = \"tire-fe\""));
         }
     }
     let d = tempfile::tempdir().unwrap();

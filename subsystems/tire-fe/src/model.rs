@@ -123,8 +123,55 @@ fn error(message: String) -> UnitError {
 }
 
 impl Model {
-    /// Builds, inflates and places the tire at the axle pose `k`.
+    /// Builds, inflates and places the tire at the axle pose `k`. The
+    /// data book's outside diameter is the inflated tire's, so the mesh is
+    /// moulded smaller by the growth a first inflation measures and
+    /// inflated again: the inflated crown then sits at the sheet's radius to
+    /// a small fraction of the growth (the growth barely depends on the
+    /// radius).
     pub fn new(p: TireFeParameters, k: &Kinematics) -> Result<Self, UnitError> {
+        let target = p.mesh.radius;
+        let mut model = Self::inflated(p.clone())?;
+        let growth = model.inflated_radius - target;
+        if growth.abs() > 1e-5 {
+            let mut moulded = p;
+            moulded.mesh.radius = target - growth;
+            model = Self::inflated(moulded)?;
+        }
+        // The rim's share of the whole wheel's inertia: what the mesh (its
+        // nodes about the spin axis, in the inflated wheel frame) leaves.
+        let mesh_inertia: f64 = (0..model.x.len())
+            .filter(|&a| !model.mesh.on_rim[a])
+            .map(|a| model.mass[a] * model.wheel[a].x.hypot(model.wheel[a].z).powi(2))
+            .sum();
+        model.p.wheel_inertia = model.p.total_wheel_inertia - mesh_inertia;
+        if model.p.wheel_inertia < 0.05 * model.p.total_wheel_inertia {
+            return Err(error(format!(
+                "parameter \"wheel_inertia\" = {} kg.m2: expected the whole wheel's polar inertia, above the \
+                 meshed tire's own {mesh_inertia:.3} kg.m2 by at least 5 % (the rim, hub and brake)",
+                model.p.total_wheel_inertia
+            )));
+        }
+        model.place(k);
+        // A tread already deep in the deck would meet the full penalty
+        // stiffness at once and crush the elements in the first sub-step.
+        let depth = model.mesh.tread.iter().map(|&(a, _)| model.p.deck_height - model.x[a].z).fold(0.0, f64::max);
+        if depth > MAX_INITIAL_PENETRATION {
+            return Err(error(format!(
+                "the inflated tire starts {:.1} mm into the deck (axle.r[3] = {} m, inflated radius {:.4} m, \
+                 deck_height {} m): expected the axle at least the inflated radius above the deck; start it \
+                 above and let the master lower it",
+                1e3 * depth,
+                k.r.z,
+                model.inflated_radius,
+                model.p.deck_height
+            )));
+        }
+        Ok(model)
+    }
+
+    /// Builds the mesh of `p` and inflates it in the wheel frame.
+    fn inflated(p: TireFeParameters) -> Result<Self, UnitError> {
         let mesh = Mesh::build(p.mesh, p.carcass_meridional, p.carcass_circumferential).map_err(|e| {
             error(format!(
                 "parameters \"tread_thickness\"/\"sidewall_thickness\"/\"rim_width\": the section gives an inverted \
@@ -182,33 +229,6 @@ impl Model {
             p,
         };
         model.inflate()?;
-        // The rim's share of the whole wheel's inertia: what the mesh (its
-        // nodes about the spin axis, in the inflated wheel frame) leaves.
-        let mesh_inertia: f64 = (0..model.x.len())
-            .filter(|&a| !model.mesh.on_rim[a])
-            .map(|a| model.mass[a] * model.wheel[a].x.hypot(model.wheel[a].z).powi(2))
-            .sum();
-        model.p.wheel_inertia = model.p.total_wheel_inertia - mesh_inertia;
-        if model.p.wheel_inertia < 0.05 * model.p.total_wheel_inertia {
-            return Err(error(format!(
-                "parameter \"wheel_inertia\" = {} kg.m2: expected the whole wheel's polar inertia, above the \
-                 meshed tire's own {mesh_inertia:.3} kg.m2 by at least 5 % (the rim, hub and brake)",
-                model.p.total_wheel_inertia
-            )));
-        }
-        model.place(k);
-        // A tread already deep in the deck would meet the full penalty
-        // stiffness at once and crush the elements in the first sub-step.
-        let depth = model.mesh.tread.iter().map(|&(a, _)| model.p.deck_height - model.x[a].z).fold(0.0, f64::max);
-        if depth > MAX_INITIAL_PENETRATION {
-            return Err(error(format!(
-                "the inflated tire starts {:.1} mm into the deck (axle.r[3] = {} m, inflated radius {:.4} m,                  deck_height {} m): expected the axle at least the inflated radius above the deck; start it                  above and let the master lower it",
-                1e3 * depth,
-                k.r.z,
-                model.inflated_radius,
-                model.p.deck_height
-            )));
-        }
         Ok(model)
     }
 

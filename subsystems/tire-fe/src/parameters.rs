@@ -27,9 +27,9 @@ pub struct TireFeParameters {
     /// radius and rim width from the sheet; `tread_thickness` (m, the
     /// crown's rubber: default 0 takes the bottoming rule,
     /// loaded_radius_bottoming - flange tip radius, 48.3 mm on the main
-    /// tire [C 22]), `sidewall_thickness` (m, 0.018 [C 23]: with the
-    /// Rivlin constants, what puts the rated load at the sheet's loaded
-    /// radius); counts
+    /// tire [C 22]), `sidewall_thickness` (m; default 0 takes
+    /// the sheet's ply rating times [`SIDEWALL_PER_PLY`], 21.6 mm on the
+    /// main tire, 18 mm on the nose tire [C 23]); counts
     /// `circumferential_elements` (40), `across_elements` (10),
     /// `thickness_elements` (2): the coarse mesh that makes a 1 s landing
     /// cost seconds [E].
@@ -110,6 +110,12 @@ pub struct TireFeParameters {
     pub max_substep: f64,
 }
 
+/// Sidewall rubber per unit of ply rating, m: 0.9 mm [C 23], a cord ply
+/// with its skim rubber (a ply rating counts about one such ply in a
+/// nylon bias tire [E]), matched with the Rivlin constants to the two
+/// sheets' loaded radii (docs/calibration.md entry 23).
+pub const SIDEWALL_PER_PLY: f64 = 0.9e-3;
+
 /// The parameters as declared (one field per FMI parameter).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct FeTireInputs {
@@ -143,7 +149,7 @@ impl Default for FeTireInputs {
         Self {
             template: TireTemplate::default(),
             tread_thickness: 0.0,
-            sidewall_thickness: 0.018,
+            sidewall_thickness: 0.0,
             mooney_rivlin_a: 1.05e6,
             mooney_rivlin_b: 0.2625e6,
             poisson_ratio: 0.49,
@@ -181,7 +187,9 @@ fn table() -> ParameterTable<FeTireInputs> {
             "rubber thickness at the crown (0: loaded_radius_bottoming - flange tip radius)",
             |p| &mut p.tread_thickness,
         ),
-        ("sidewall_thickness", "m", "rubber thickness of the sidewalls [C 23]", |p| &mut p.sidewall_thickness),
+        ("sidewall_thickness", "m", "rubber thickness of the sidewalls (0: ply_rating x 0.9 mm) [C 23]", |p| {
+            &mut p.sidewall_thickness
+        }),
         ("mooney_rivlin_a", "Pa", "Rivlin constant A of seed eq. 11 [C 23]", |p| &mut p.mooney_rivlin_a),
         ("mooney_rivlin_b", "Pa", "Rivlin constant B of seed eq. 11 [C 23]", |p| &mut p.mooney_rivlin_b),
         ("poisson_ratio", "1", "small-strain Poisson's ratio nu of eq. 11 (< 0.5) [E]", |p| &mut p.poisson_ratio),
@@ -259,7 +267,14 @@ impl ParameterPorts {
         } else {
             positive(p.tread_thickness, "tread_thickness", "thickness in m (0: the bottoming rule)")?
         };
-        let side = positive(p.sidewall_thickness, "sidewall_thickness", "thickness in m")?;
+        let side = if p.sidewall_thickness == 0.0 {
+            if sheet.ply_rating == 0 {
+                return Err(err("ply_rating", 0, "a ply rating >= 1 (sidewall_thickness 0 takes ply_rating x 0.9 mm)"));
+            }
+            f64::from(sheet.ply_rating) * SIDEWALL_PER_PLY
+        } else {
+            positive(p.sidewall_thickness, "sidewall_thickness", "thickness in m (0: from the ply rating)")?
+        };
         let height = radius - rim_radius;
         if tread.max(side) >= 0.4 * height {
             return Err(err(

@@ -12,13 +12,23 @@ use tailhook_tire_fe::TireFe;
 
 /// Every input and output of tire-point exists in tire-fe with the same
 /// unit and causality, and so does every parameter except the vertical law
-/// and magic-formula ones (they have no meaning for a mesh).
+/// , magic-formula and rolling-resistance ones (a mesh has its own
+/// load-deflection, slip and hysteresis).
 #[test]
 fn ports_match_tire_point() {
     let point = Description::<TirePoint>::build().model.variables;
     let fe = Description::<TireFe>::build().model.variables;
-    let not_for_a_mesh =
-        ["stiffness_model", "carcass_stiffness", "vertical_stiffness", "vertical_damping", "B_x", "C_x", "B_y", "C_y"];
+    let not_for_a_mesh = [
+        "stiffness_model",
+        "carcass_stiffness",
+        "vertical_stiffness",
+        "vertical_damping",
+        "B_x",
+        "C_x",
+        "B_y",
+        "C_y",
+        "rolling_resistance",
+    ];
     for v in &point {
         if v.causality == Causality::Parameter && not_for_a_mesh.contains(&v.name.as_str()) {
             continue;

@@ -37,7 +37,7 @@ struct Curve {
 fn lowering(set: &[(&str, f64)], depth: f64) -> Curve {
     let mut h = Harness::new();
     for (name, x) in set {
-        h.set(name, *x);
+        if *name == "ply_rating" { h.set_integer(name, *x as i32) } else { h.set(name, *x) }
     }
     let z0 = 0.5 * h.get("outside_diameter") + 0.013;
     h.set_level_axle(0.0, z0, Vector3::zeros());
@@ -91,9 +91,9 @@ fn loaded_radius_at(c: &Curve, load: f64) -> f64 {
 
 /// The check: pressed at its rated pressure, the FE tire carries the
 /// rated load at the sheet's loaded radius and the bottoming load at the
-/// bottoming radius, each within 5 % (measured 1.0 % and 4.4 %: the coarse
-/// mesh is a little soft, and the crown rubber compresses by about 9 mm
-/// before the wall meets the flange tips).
+/// bottoming radius, each within 5 % (measured 2.0 % and 4.0 % below: the
+/// coarse mesh is a little soft, and the crown rubber compresses by about
+/// 9 mm before the wall meets the flange tips; docs/calibration.md 22, 23).
 #[test]
 #[ignore = "slow (25 s): the full suite runs it, cargo test --release --workspace -- --include-ignored"]
 fn load_deflection_and_footprint() {
@@ -165,7 +165,7 @@ fn load_deflection_and_footprint() {
 
 /// The nose tire 22x6.6-10 from its set (scenarios/tires/22x6.6-10.toml):
 /// rated and bottoming loads at the sheet's loaded radii (9.4 in, 7.2 in)
-/// within 5 % (measured 0.6 % and 3.7 %).
+/// within 5 % (measured 0.4 % and 3.6 % above).
 #[test]
 #[ignore = "slow (20 s): the full suite runs it, cargo test --release --workspace -- --include-ignored"]
 fn nose_tire_meets_its_data_book() {
@@ -175,7 +175,6 @@ fn nose_tire_meets_its_data_book() {
         .lines()
         .filter_map(|l| l.split('#').next()?.split_once('='))
         .filter_map(|(k, v)| Some((k.trim().to_string(), v.trim().parse::<f64>().ok()?)))
-        .filter(|(k, _)| k != "ply_rating")
         .collect();
     let set: Vec<(&str, f64)> = set.iter().map(|(k, v)| (k.as_str(), *v)).collect();
     let c = lowering(&set, 0.105);

@@ -17,9 +17,9 @@ pub struct TireTemplate {
     /// sheet's rated 245 psi [S].
     pub inflation_pressure: f64,
     /// `wheel_inertia`: polar moment of inertia of the whole wheel (rim,
-    /// hub, rotating brake parts and the tire), kg.m2. Default 4.75 [E]:
-    /// tire-fe's mesh of the sheet's section (40 kg of rubber at 1400
-    /// kg/m3) has 4.14 kg.m2 about its axis, and the rim, hub and brake add
+    /// hub, rotating brake parts and the tire), kg.m2. Default 4.72 [E]:
+    /// tire-fe's mesh of the sheet's section (41 kg of rubber at 1400
+    /// kg/m3) has 4.12 kg.m2 about its axis, and the rim, hub and brake add
     /// about 0.6 (15 kg at a 0.2 m radius of gyration). tire-fe takes the
     /// rim's share as this minus its mesh's own inertia.
     pub wheel_inertia: f64,
@@ -43,7 +43,7 @@ impl Default for TireTemplate {
         Self {
             inflation_pressure: data_book.rated_pressure,
             data_book,
-            wheel_inertia: 4.75,
+            wheel_inertia: 4.72,
             friction_coefficient: 0.7,
             slip_velocity_floor: 1.0,
             bearing_friction_torque: 0.0,

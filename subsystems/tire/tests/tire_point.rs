@@ -13,7 +13,7 @@ use tailhook_tire::TirePoint;
 /// radius 29.75 in / 2.
 const R0: f64 = 0.377_825;
 const MU: f64 = 0.7;
-const INERTIA: f64 = 4.75;
+const INERTIA: f64 = 4.72;
 /// The pressure-footprint law's hand case (vertical.rs): 30 in x 11.5 in at 2.4 MPa.
 const DIAMETER: f64 = 0.762;
 const WIDTH: f64 = 0.292;
