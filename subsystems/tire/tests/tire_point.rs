@@ -180,20 +180,27 @@ fn spin_integration_is_stable_and_step_independent() {
     assert!((a / b - 1.0).abs() < 1e-3);
 }
 
-/// A wheel rolling freely (omega = v / R_e) at steady state without rolling
-/// resistance: |F_long| below 1 % of mu F_z (it is zero to rounding here),
-/// and its spin holds.
-#[test]
-fn free_rolling_wheel_has_no_drag() {
+/// A level wheel at deflection `delta` started at free rolling (omega = v /
+/// R_e, 60 m/s) with rolling resistance `f_r`, after 0.1 s of 1 ms steps.
+fn rolling_freely(f_r: f64, delta: f64) -> Harness {
     let mut h = Harness::new();
-    h.set("rolling_resistance", 0.0);
-    let delta = 0.03;
+    h.set("rolling_resistance", f_r);
     h.set("initial_spin", 60.0 / (R0 - delta / 3.0));
     level(&mut h, delta, Vector3::new(60.0, 0.0, 0.0));
     h.initialize().unwrap();
     for _ in 0..100 {
         h.step(1e-3).unwrap();
     }
+    h
+}
+
+/// A wheel rolling freely (omega = v / R_e) at steady state without rolling
+/// resistance: |F_long| below 1 % of mu F_z (it is zero to rounding here),
+/// and its spin holds.
+#[test]
+fn free_rolling_wheel_has_no_drag() {
+    let delta = 0.03;
+    let h = rolling_freely(0.0, delta);
     let (f, fz) = (h.get("longitudinal_force"), h.get("vertical_load"));
     println!("free rolling: F_long {f:.3e} N at F_z {fz:.0} N");
     assert!(f.abs() < 1e-2 * MU * fz);
@@ -208,14 +215,7 @@ fn free_rolling_wheel_has_no_drag() {
 /// power f_r F_z v to 1e-3.
 #[test]
 fn rolling_resistance_drags_with_f_r_times_the_load() {
-    let mut h = Harness::new();
-    let delta = 0.03;
-    h.set("initial_spin", 60.0 / (R0 - delta / 3.0));
-    level(&mut h, delta, Vector3::new(60.0, 0.0, 0.0));
-    h.initialize().unwrap();
-    for _ in 0..100 {
-        h.step(1e-3).unwrap();
-    }
+    let mut h = rolling_freely(0.02, 0.03);
     let e0 = h.get("energy_dissipated");
     for _ in 0..100 {
         h.step(1e-3).unwrap();
