@@ -3,6 +3,7 @@
 
 pub mod aero;
 pub mod axes;
+pub mod parameters;
 pub mod rigid_body;
 pub mod touchdown;
 mod unit;
