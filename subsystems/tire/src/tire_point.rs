@@ -140,6 +140,18 @@ impl TirePoint {
     fn substep(&mut self, k: &Kinematics, h: f64, cable_torque: f64) {
         let p = &self.p;
         let c = Contact::new(k, p.radius, p.deck_height);
+        // Rolling resistance, split off first: the footprint's torque
+        // f_r F_z R_e on the wheel against its absolute spin (it acts through
+        // the tread, so the axle takes no reaction), stopping the spin but
+        // never reversing it; what it takes from the spin energy is booked
+        // as dissipated, exactly. First, so that the tread's answer to it
+        // (the drag) is in the same sub-step and the load published at the
+        // step's end is the one the spin saw.
+        let normal = self.load(c, self.spin - c.axle_spin_rate).normal;
+        let spin0 = self.spin;
+        let stop = p.rolling_resistance * normal * c.effective_radius * h / p.wheel_inertia;
+        self.spin = if spin0.abs() <= stop { 0.0 } else { spin0 - stop.copysign(spin0) };
+        self.dissipated += 0.5 * p.wheel_inertia * (spin0 * spin0 - self.spin * self.spin);
         let omega0 = self.spin - c.axle_spin_rate;
         let l = self.load(c, omega0);
         let (inertia, r_e) = (p.wheel_inertia, c.effective_radius);
@@ -166,16 +178,7 @@ impl TirePoint {
         let damping_power = (l.normal - l.elastic) * c.deflection_rate;
         let bearing_power = -bearing * mid;
         self.dissipated += h * (slip_power + damping_power + bearing_power);
-        // Rolling resistance, split off after the rest: the footprint's
-        // torque f_r F_z R_e on the wheel against its absolute spin (it acts
-        // through the tread, so the axle takes no reaction), stopping the
-        // spin but never reversing it; what it takes from the spin energy is
-        // booked as dissipated, exactly.
-        let spin1 = omega1 + c.axle_spin_rate;
-        let stop = p.rolling_resistance * l.normal * r_e * h / inertia;
-        let spin2 = if spin1.abs() <= stop { 0.0 } else { spin1 - stop.copysign(spin1) };
-        self.dissipated += 0.5 * inertia * (spin1 * spin1 - spin2 * spin2);
-        self.spin = spin2;
+        self.spin = omega1 + c.axle_spin_rate;
     }
 
     /// Writes every output for the kinematics `k`.

@@ -209,10 +209,12 @@ fn free_rolling_wheel_has_no_drag() {
 
 /// With the default rolling resistance f_r = 0.02, the steady rolling wheel
 /// drags with f_r F_z (the tread's force balances the footprint torque
-/// f_r F_z R_e): to 1 % (measured 0.45 %: the output is sampled after the
-/// last sub-step's rolling-resistance decrement, which the slip has not
-/// answered yet), and the energy it dissipates per second is the drag's
-/// power f_r F_z v to 1e-3.
+/// f_r F_z R_e): to 1e-3 (measured below 1e-4), and the energy it
+/// dissipates per second is the drag's power f_r F_z v to 1e-3.
+/// Regression: the rolling-resistance decrement came after the tread's step
+/// in each sub-step, so the load published at the step's end had not
+/// answered it (0.45 % off here), and the landing's tire books missed 1.1 %
+/// of the rolling loss (2.2 kJ a main tire).
 #[test]
 fn rolling_resistance_drags_with_f_r_times_the_load() {
     let mut h = rolling_freely(0.02, 0.03);
@@ -222,7 +224,7 @@ fn rolling_resistance_drags_with_f_r_times_the_load() {
     }
     let (f, fz) = (h.get("longitudinal_force"), h.get("vertical_load"));
     println!("rolling resistance: F_long {f:.1} N at F_z {fz:.0} N, ratio {:.5}", -f / fz);
-    assert!((-f / fz / 0.02 - 1.0).abs() < 1e-2, "F_long {f}, F_z {fz}");
+    assert!((-f / fz / 0.02 - 1.0).abs() < 1e-3, "F_long {f}, F_z {fz}");
     let power = (h.get("energy_dissipated") - e0) / 0.1;
     assert!((power / (0.02 * fz * 60.0) - 1.0).abs() < 1e-3, "dissipation {power} W");
 }

@@ -1,0 +1,62 @@
+//! Mean deck load and crown height of an FE tire rolling at constant axle
+//! height against the same tire pressed statically to the same deflection:
+//! how much the rolling itself adds. `cargo run --release -p
+//! tailhook-tire-fe --example rolling_load -- speed=60 deflection=0.045
+//! NAME=VALUE ...` (tire parameters, reals; ply_rating as a number).
+
+use tailhook_interfaces::harness::UnitHarness;
+use tailhook_tire_fe::TireFe;
+
+fn run(args: &[(String, f64)], speed: f64, deflection: f64) -> (f64, f64) {
+    let mut h = UnitHarness::<TireFe>::new();
+    for (k, x) in args {
+        if k == "ply_rating" || k.ends_with("_elements") { h.set_integer(k, *x as i32) } else { h.set(k, *x) }
+    }
+    h.set("axle.q[1]", 1.0);
+    h.set("axle.v[1]", speed);
+    let z0 = 0.5 * h.get("outside_diameter") + 0.01;
+    h.set("axle.r[3]", z0);
+    h.initialize().expect("initializes");
+    let z_hold = h.get("inflated_radius") - deflection;
+    let (dt, sink) = (1e-4, 0.5);
+    let (mut fz, mut top, mut n) = (0.0, 0.0, 0.0);
+    for i in 0..4000 {
+        let t = i as f64 * dt;
+        let z = (z0 - sink * t).max(z_hold);
+        let vz = if z > z_hold { -sink } else { 0.0 };
+        h.set("axle.r[1]", speed * t);
+        h.set("axle.r[3]", z);
+        h.set("axle.v[3]", vz);
+        h.set_derivatives("axle.r[1]", [speed, 0.0]);
+        h.set_derivatives("axle.r[3]", [vz, 0.0]);
+        h.step(dt).expect("stable");
+        if t > 0.25 {
+            fz += h.get("vertical_load");
+            top += h.get("profile_z[28]");
+            n += 1.0;
+        }
+    }
+    (fz / n, top / n)
+}
+
+fn main() {
+    let mut speed = 60.0;
+    let mut deflection = 0.045;
+    let mut args = Vec::new();
+    for arg in std::env::args().skip(1) {
+        let (k, v) = arg.split_once('=').expect("NAME=VALUE");
+        let x: f64 = v.parse().expect("a number");
+        match k {
+            "speed" => speed = x,
+            "deflection" => deflection = x,
+            _ => args.push((k.to_string(), x)),
+        }
+    }
+    let (still, top_still) = run(&args, 0.0, deflection);
+    let (rolling, top_rolling) = run(&args, speed, deflection);
+    println!(
+        "deflection {deflection} m: static {still:.0} N, rolling at {speed} m/s {rolling:.0} N ({:+.1} %); \
+         crown top {top_still:.4} -> {top_rolling:.4} m",
+        100.0 * (rolling / still - 1.0)
+    );
+}
