@@ -1,7 +1,9 @@
 //! Every scenario shipped under scenarios/ loads, wires, sets its parameters
 //! and initializes (`tailhook check`), so a renamed parameter or port in a
 //! unit cannot leave a broken scenario behind. Sweep files (`sweep_*.toml`)
-//! are checked run by run, with each run's values applied.
+//! are checked run by run, with each run's values applied. The tire
+//! template's parameter sets (scenarios/tires/) are not scenarios: each is
+//! checked through the scenarios that name it.
 
 use tailhook_tests::{ensure_plugins, workspace_root};
 
@@ -9,6 +11,9 @@ fn scenario_files(dir: &std::path::Path, out: &mut Vec<std::path::PathBuf>) {
     for e in std::fs::read_dir(dir).unwrap().flatten() {
         let p = e.path();
         if p.is_dir() {
+            if p.file_name().is_some_and(|n| n == "tires") {
+                continue;
+            }
             scenario_files(&p, out);
         } else if p.extension().is_some_and(|x| x == "toml") {
             out.push(p);
