@@ -26,12 +26,6 @@ fn run(fe: bool) -> serde_json::Value {
     let base = tailhook_tests::shipped_text("scenarios/paper/landing_roll_0.toml");
     assert!(base.contains("stop_time = 1.0"), "the scenario's stop time moved: update this test");
     let mut text = base.replace("stop_time = 1.0", STOP) + EXTRA_METRICS;
-    // Both levels on the same tire: the data-book sets of the tire template.
-    let footprint = ["30x11.5-14.5-footprint-2.4MPa.toml", "22x6.6-10-footprint-2.0MPa.toml"];
-    for (old, new) in footprint.iter().zip(["30x11.5-14.5.toml", "22x6.6-10.toml"]) {
-        assert!(text.contains(old), "the scenario's tire set {old} moved: update this test");
-        text = text.replace(old, new);
-    }
     if fe {
         for tire in ["nlg", "mlg_left", "mlg_right"] {
             let point = format!("[units.tire_{tire}]\nplugin = \"tire-point\"");
