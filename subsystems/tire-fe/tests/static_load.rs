@@ -107,7 +107,11 @@ fn load_deflection_and_footprint() {
     assert!((rated_radius / 0.3175 - 1.0).abs() < 0.05, "rated loaded radius {rated_radius}");
     assert!((bottoming_radius / 0.264_16 - 1.0).abs() < 0.05, "bottoming loaded radius {bottoming_radius}");
     let height = c.inflated_radius - RIM_RADIUS;
-    println!("inflated radius {:.4} m, section height {height:.4} m", c.inflated_radius);
+    println!("inflated radius {:.6} m, section height {height:.4} m", c.inflated_radius);
+    // The mesh is moulded smaller by its inflation growth, so the inflated
+    // crown sits at the sheet's outside radius, 29.75 in / 2.
+    let sheet_radius = 0.5 * 29.75 * 0.0254;
+    assert!((c.inflated_radius - sheet_radius).abs() < 5e-4, "inflated radius {} m", c.inflated_radius);
     println!("deflection  FE load   axle Fz   contact p   gas p");
     for d in [0.01, 0.02, 0.03, 0.04, 0.05, 0.06, 0.07, 0.08, 0.1, 0.12] {
         println!(

@@ -84,14 +84,20 @@ struct Load {
 
 impl TirePoint {
     /// The load at the geometry `c` with relative spin `omega`.
-    fn load(&self, c: Contact, omega: f64) -> Load {
-        let p = &self.p;
-        let (elastic, normal) = if c.in_contact() {
-            let elastic = p.law.load(c.deflection);
-            (elastic, (elastic + p.vertical_damping * c.deflection_rate).max(0.0))
+    /// Elastic and total normal load at the geometry `c`, N (the spin does
+    /// not enter them).
+    fn normal_load(&self, c: &Contact) -> (f64, f64) {
+        if c.in_contact() {
+            let elastic = self.p.law.load(c.deflection);
+            (elastic, (elastic + self.p.vertical_damping * c.deflection_rate).max(0.0))
         } else {
             (0.0, 0.0)
-        };
+        }
+    }
+
+    fn load(&self, c: Contact, omega: f64) -> Load {
+        let p = &self.p;
+        let (elastic, normal) = self.normal_load(&c);
         let floor = p.slip_velocity_floor;
         let kappa = slip_ratio(omega, c.effective_radius, c.v_long, floor);
         let alpha = slip_angle(c.v_lat, c.v_long, floor);
@@ -147,7 +153,7 @@ impl TirePoint {
         // as dissipated, exactly. First, so that the tread's answer to it
         // (the drag) is in the same sub-step and the load published at the
         // step's end is the one the spin saw.
-        let normal = self.load(c, self.spin - c.axle_spin_rate).normal;
+        let (_, normal) = self.normal_load(&c);
         let spin0 = self.spin;
         let stop = p.rolling_resistance * normal * c.effective_radius * h / p.wheel_inertia;
         self.spin = if spin0.abs() <= stop { 0.0 } else { spin0 - stop.copysign(spin0) };
