@@ -7,10 +7,12 @@
 //! (`fmi2Fatal`, message logged), checks that the call is legal in the
 //! instance's current phase, and logs why it refuses one.
 
+mod allocation_count;
 mod description;
 mod instance;
 mod state;
 
+pub use allocation_count::{CountingAllocator, allocation_count};
 pub use description::Description;
 pub use instance::Instance;
 
@@ -325,7 +327,8 @@ pub use state::{
 };
 
 /// Generates every FMI 2.0 Co-Simulation symbol for a [`Unit`] type, plus
-/// `tailhook_model_description`. Use it once, in the unit's thin cdylib crate:
+/// `tailhook_model_description` and `tailhook_allocation_count`, and installs
+/// the counting global allocator. Use it once, in the unit's thin cdylib crate:
 ///
 /// ```ignore
 /// tailhook_interfaces::export_fmu!(tailhook_testunits::TwoMassLeft);
@@ -349,6 +352,13 @@ macro_rules! export_fmu {
             #[unsafe(no_mangle)]
             pub extern "C" fn tailhook_model_description() -> *const c_char {
                 ex::model_description(description())
+            }
+            // The unit's heap allocations, counted (see export::allocation_count).
+            #[global_allocator]
+            static ALLOCATOR: ex::CountingAllocator = ex::CountingAllocator;
+            #[unsafe(no_mangle)]
+            pub extern "C" fn tailhook_allocation_count() -> u64 {
+                ex::allocation_count()
             }
             #[unsafe(no_mangle)]
             pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char {

@@ -49,6 +49,7 @@ pub(crate) struct Api {
     /// on no function of it is called (FMI 2.0 section 2.1.3).
     pub fatal: std::sync::atomic::AtomicBool,
     model_description: Option<unsafe extern "C" fn() -> *const c_char>,
+    allocation_count: Option<unsafe extern "C" fn() -> u64>,
     _library: libloading::Library,
 }
 
@@ -107,6 +108,8 @@ impl Api {
             fatal: std::sync::atomic::AtomicBool::new(false),
             // SAFETY: tailhook's own extension, `const char* (void)`, absent in third-party FMUs.
             model_description: unsafe { library.get(b"tailhook_model_description") }.ok().map(|s| *s),
+            // SAFETY: tailhook's own extension, `uint64_t (void)`, absent in third-party FMUs.
+            allocation_count: unsafe { library.get(b"tailhook_allocation_count") }.ok().map(|s| *s),
             _library: library,
         })
     }
@@ -117,6 +120,13 @@ impl Api {
         // SAFETY: returns a static NUL-terminated string owned by the library.
         let p = unsafe { f() };
         (!p.is_null()).then(|| unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned())
+    }
+
+    /// Heap allocations the library has made since it was loaded, if it is
+    /// a tailhook plugin (export::allocation_count).
+    pub fn allocation_count(&self) -> Option<u64> {
+        // SAFETY: a plain counter read, no arguments, callable at any time.
+        self.allocation_count.map(|f| unsafe { f() })
     }
 
     pub fn platform_and_version(&self) -> (String, String) {

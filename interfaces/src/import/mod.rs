@@ -92,6 +92,13 @@ pub const PLATFORM_FOLDER: &str = if cfg!(target_os = "macos") {
 pub const LIBRARY_EXTENSION: &str = std::env::consts::DLL_EXTENSION;
 
 impl Fmu {
+    /// Heap allocations this FMU's library has made since it was loaded:
+    /// a tailhook plugin counts them (export::allocation_count), a
+    /// third-party FMU gives None. Every instance of one library shares it.
+    pub fn allocation_count(&self) -> Option<u64> {
+        self.api.allocation_count()
+    }
+
     /// Opens `path`: an `.fmu` archive, an unpacked FMU folder, or a tailhook
     /// plugin library (which carries its modelDescription.xml inside).
     pub fn open(path: &Path) -> Result<Self, ImportError> {

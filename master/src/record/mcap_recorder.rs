@@ -25,8 +25,11 @@ pub struct McapRecorder {
     master: Option<(u16, JsonLayout)>,
     sequence: u32,
     metadata: BTreeMap<String, String>,
-    /// Reused message text.
+    /// Reused message text: the unit channels', then the scene update's
+    /// and the frame transforms', and the String outputs' (bytes).
     text: String,
+    scene_text: (String, String),
+    strings: Vec<u8>,
     scene: Scene,
     /// Channels of the scene update and the frame transforms.
     scene_channels: Option<(u16, u16)>,
@@ -66,6 +69,8 @@ impl McapRecorder {
             sequence: 0,
             metadata,
             text: String::new(),
+            scene_text: Default::default(),
+            strings: Vec::new(),
             scene,
             scene_channels: None,
             cadence: Default::default(),
@@ -181,11 +186,17 @@ impl Recorder for McapRecorder {
         }
         for &(channel, ui) in &self.text_channels {
             let u = &sys.units[ui];
-            let mut message = serde_json::Map::new();
-            message.insert("t".into(), serde_json::json!(t));
+            let out = &mut self.strings;
+            out.clear();
+            // t is finite (a clock reading), so Debug's form is a JSON number.
+            std::io::Write::write_fmt(out, format_args!("{{\"t\":{t:?}"))?;
             for (s, text) in u.texts.outputs.iter().zip(&u.texts.output_values) {
-                message.insert(s.name.clone(), serde_json::json!(text));
+                out.push(b',');
+                serde_json::to_writer(&mut *out, &s.name).map_err(std::io::Error::other)?;
+                out.push(b':');
+                serde_json::to_writer(&mut *out, text).map_err(std::io::Error::other)?;
             }
+            out.push(b'}');
             w.write_to_known_channel(
                 &mcap::records::MessageHeader {
                     channel_id: channel,
@@ -193,13 +204,14 @@ impl Recorder for McapRecorder {
                     log_time: ticks.max(0) as u64,
                     publish_time: ticks.max(0) as u64,
                 },
-                serde_json::Value::Object(message).to_string().as_bytes(),
+                out,
             )
             .map_err(io_err)?;
         }
         if let Some((scene, tf)) = self.scene_channels {
-            let (update, transforms) = self.scene.messages(ticks, sys);
-            for (channel, message) in [(scene, update), (tf, transforms)] {
+            let (update, transforms) = &mut self.scene_text;
+            self.scene.write_messages(ticks, sys, update, transforms);
+            for (channel, message) in [(scene, &*update), (tf, &*transforms)] {
                 w.write_to_known_channel(
                     &mcap::records::MessageHeader {
                         channel_id: channel,
@@ -207,7 +219,7 @@ impl Recorder for McapRecorder {
                         log_time: ticks.max(0) as u64,
                         publish_time: ticks.max(0) as u64,
                     },
-                    message.to_string().as_bytes(),
+                    message.as_bytes(),
                 )
                 .map_err(io_err)?;
             }

@@ -24,7 +24,6 @@
 use crate::scenario::ScenarioError;
 use crate::system::System;
 use serde::Deserialize;
-use serde_json::{Value, json};
 use std::path::Path;
 
 /// A position or direction: fixed numbers or a vector output prefix.
@@ -97,7 +96,8 @@ enum Shape {
 
 #[derive(Debug, Clone)]
 struct Item {
-    name: String,
+    /// The item's name as a JSON string literal (quoted, escaped once).
+    name_json: String,
     shape: Shape,
     size: [f64; 3],
     position: [Source; 3],
@@ -212,7 +212,7 @@ impl Scene {
                     return Err(ScenarioError::at(file, key("size"), "expected [x, y, z] in m"));
                 }
                 items.push(Item {
-                    name: s.name.clone(),
+                    name_json: serde_json::to_string(&s.name).expect("a string serializes"),
                     shape,
                     size: s.size.unwrap_or([0.0; 3]),
                     position,
@@ -231,58 +231,138 @@ impl Scene {
         self.items.is_empty()
     }
 
-    /// The scene update and the frame transforms at `ticks` (ns).
-    pub fn messages(&self, ticks: i64, sys: &System) -> (Value, Value) {
+    /// Writes the scene update and the frame transforms at `ticks` (ns) as
+    /// JSON text into `update` and `transforms`: straight into the reused
+    /// strings, with no JSON tree in between, so a recorded sample
+    /// allocates nothing once they have grown (a tree of the pendant's
+    /// 700-odd points cost 2,700 allocations per sample).
+    pub fn write_messages(&self, ticks: i64, sys: &System, update: &mut String, transforms: &mut String) {
+        use std::fmt::Write;
         let value = |s: &Source| match *s {
             Source::Fixed(x) => x,
             Source::Output(u, o) => sys.units[u].output_values[o],
         };
-        let stamp = json!({"sec": ticks.div_euclid(1_000_000_000), "nsec": ticks.rem_euclid(1_000_000_000)});
-        let xyz = |p: &[Source; 3]| json!({"x": value(&p[0]), "y": value(&p[1]), "z": value(&p[2])});
-        let mut entities = Vec::new();
-        let mut transforms = Vec::new();
-        for it in &self.items {
+        let (sec, nsec) = (ticks.div_euclid(1_000_000_000), ticks.rem_euclid(1_000_000_000));
+        update.clear();
+        transforms.clear();
+        update.push_str(r#"{"deletions":[],"entities":["#);
+        transforms.push_str(r#"{"transforms":["#);
+        let mut first_transform = true;
+        for (k, it) in self.items.iter().enumerate() {
             let q = it.orientation.map_or([1.0, 0.0, 0.0, 0.0], |q| {
                 let q = q.map(|c| value(&c));
                 let n = q.iter().map(|c| c * c).sum::<f64>().sqrt().max(1e-12);
                 q.map(|c| c / n)
             });
-            let pose_q = multiply(q, it.local);
-            let quat = |q: [f64; 4]| json!({"x": q[1], "y": q[2], "z": q[3], "w": q[0]});
-            let pose = json!({"position": xyz(&it.position), "orientation": quat(pose_q)});
-            let color = json!({"r": it.color[0], "g": it.color[1], "b": it.color[2], "a": it.color[3]});
-            let size = json!({"x": it.size[0], "y": it.size[1], "z": it.size[2]});
-            let mut e = json!({
-                "timestamp": stamp, "frame_id": "deck", "id": it.name, "lifetime": {"sec": 0, "nsec": 0},
-                "frame_locked": false, "metadata": [], "arrows": [], "cubes": [], "spheres": [], "cylinders": [],
-                "lines": [], "triangles": [], "texts": [], "models": [],
-            });
-            match it.shape {
-                Shape::Cube => e["cubes"] = json!([{"pose": pose, "size": size, "color": color}]),
-                Shape::Sphere => e["spheres"] = json!([{"pose": pose, "size": size, "color": color}]),
-                Shape::Cylinder => {
-                    e["cylinders"] =
-                        json!([{"pose": pose, "size": size, "bottom_scale": 1.0, "top_scale": 1.0, "color": color}])
-                }
-                Shape::Line => {
-                    let points: Vec<Value> = it.points.iter().map(xyz).collect();
-                    e["lines"] = json!([{
-                        "type": 0, "pose": {"position": {"x": 0.0, "y": 0.0, "z": 0.0}, "orientation": quat([1.0, 0.0, 0.0, 0.0])},
-                        "thickness": it.thickness, "scale_invariant": false, "points": points, "color": color,
-                        "colors": [], "indices": [],
-                    }])
+            let position = it.position.each_ref().map(value);
+            let out = &mut *update;
+            if k > 0 {
+                out.push(',');
+            }
+            let _ = write!(out, r#"{{"timestamp":{{"sec":{sec},"nsec":{nsec}}},"frame_id":"deck","id":"#);
+            out.push_str(&it.name_json);
+            out.push_str(r#","lifetime":{"sec":0,"nsec":0},"frame_locked":false,"metadata":[],"#);
+            let shape = match it.shape {
+                Shape::Cube => "cubes",
+                Shape::Sphere => "spheres",
+                Shape::Cylinder => "cylinders",
+                Shape::Line => "lines",
+            };
+            for group in ["arrows", "cubes", "spheres", "cylinders", "lines", "triangles", "texts", "models"] {
+                if group != shape {
+                    let _ = write!(out, r#""{group}":[],"#);
                 }
             }
-            entities.push(e);
+            let _ = write!(out, r#""{shape}":[{{"#);
+            match it.shape {
+                Shape::Line => {
+                    out.push_str(r#""type":0,"pose":{"position":{"x":0.0,"y":0.0,"z":0.0},"orientation":"#);
+                    push_quaternion(out, [1.0, 0.0, 0.0, 0.0]);
+                    out.push_str(r#"},"thickness":"#);
+                    push_number(out, it.thickness);
+                    out.push_str(r#","scale_invariant":false,"points":["#);
+                    for (i, p) in it.points.iter().enumerate() {
+                        if i > 0 {
+                            out.push(',');
+                        }
+                        push_xyz(out, p.each_ref().map(value));
+                    }
+                    out.push_str(r#"],"colors":[],"indices":[],"#);
+                }
+                _ => {
+                    out.push_str(r#""pose":{"position":"#);
+                    push_xyz(out, position);
+                    out.push_str(r#","orientation":"#);
+                    push_quaternion(out, multiply(q, it.local));
+                    out.push_str(r#"},"size":"#);
+                    push_xyz(out, it.size);
+                    if it.shape == Shape::Cylinder {
+                        out.push_str(r#","bottom_scale":1.0,"top_scale":1.0"#);
+                    }
+                    out.push(',');
+                }
+            }
+            let c = it.color;
+            out.push_str(r#""color":{"r":"#);
+            for (i, (name, x)) in [("r", c[0]), ("g", c[1]), ("b", c[2]), ("a", c[3])].into_iter().enumerate() {
+                if i > 0 {
+                    let _ = write!(out, r#","{name}":"#);
+                }
+                push_number(out, x);
+            }
+            out.push_str("}}]}");
             if it.orientation.is_some() {
-                transforms.push(json!({
-                    "timestamp": stamp, "parent_frame_id": "deck", "child_frame_id": it.name,
-                    "translation": xyz(&it.position), "rotation": quat(q),
-                }));
+                let out = &mut *transforms;
+                if !first_transform {
+                    out.push(',');
+                }
+                first_transform = false;
+                let _ = write!(
+                    out,
+                    r#"{{"timestamp":{{"sec":{sec},"nsec":{nsec}}},"parent_frame_id":"deck","child_frame_id":"#
+                );
+                out.push_str(&it.name_json);
+                out.push_str(r#","translation":"#);
+                push_xyz(out, position);
+                out.push_str(r#","rotation":"#);
+                push_quaternion(out, q);
+                out.push('}');
             }
         }
-        (json!({"deletions": [], "entities": entities}), json!({"transforms": transforms}))
+        update.push_str("]}");
+        transforms.push_str("]}");
     }
+}
+
+/// A JSON number: the shortest round-trip form (Debug, with an exponent
+/// where that is shorter), null where not finite, as the unit channels.
+fn push_number(out: &mut String, x: f64) {
+    use std::fmt::Write;
+    if x.is_finite() {
+        let _ = write!(out, "{x:?}");
+    } else {
+        out.push_str("null");
+    }
+}
+
+/// `{"x":..,"y":..,"z":..}`.
+fn push_xyz(out: &mut String, p: [f64; 3]) {
+    out.push_str(r#"{"x":"#);
+    push_number(out, p[0]);
+    out.push_str(r#","y":"#);
+    push_number(out, p[1]);
+    out.push_str(r#","z":"#);
+    push_number(out, p[2]);
+    out.push('}');
+}
+
+/// A (w, x, y, z) quaternion as Foxglove's `{"x":..,"y":..,"z":..,"w":..}`.
+fn push_quaternion(out: &mut String, q: [f64; 4]) {
+    push_xyz(out, [q[1], q[2], q[3]]);
+    out.pop();
+    out.push_str(r#","w":"#);
+    push_number(out, q[0]);
+    out.push('}');
 }
 
 /// Hamilton product a b of (w, x, y, z) quaternions.

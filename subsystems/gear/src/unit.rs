@@ -225,7 +225,8 @@ fn drive_at(p: &GearPorts, io: &StepIo<'_>, tau: f64) -> Drive {
 }
 
 /// Refuses a drive the strut cannot be evaluated under.
-fn check_drive(d: &Drive, when: &str) -> Result<(), UnitError> {
+/// `when` is formatted only for an error, so a good step allocates nothing.
+fn check_drive(d: &Drive, when: std::fmt::Arguments<'_>) -> Result<(), UnitError> {
     let parts = [d.r, d.v, d.w, d.acc, d.alpha, d.f_tire, d.m_tire];
     if !d.q.coords.iter().all(|c| c.is_finite()) {
         return Err(UnitError::new(format!("input attach.q {when} is not a non-zero finite quaternion")));
@@ -325,7 +326,7 @@ impl Unit for GearOleo {
             StrutState { stroke: params.initial_stroke, stroke_rate: params.initial_stroke_rate, dissipated: 0.0 };
         let unit = Self { params, state };
         let d = read_drive(&p.attach, &p.axle, |r| values.real(r), |_| 0.0);
-        check_drive(&d, "at initialization")?;
+        check_drive(&d, format_args!("at initialization"))?;
         let e = evaluate(&unit.params, state.stroke, state.stroke_rate, &d);
         unit.write(p, values, &e, &d);
         Ok(unit)
@@ -333,9 +334,9 @@ impl Unit for GearOleo {
 
     fn step(&mut self, p: &GearPorts, io: &mut StepIo<'_>) -> Result<(), UnitError> {
         let (t, h) = (io.t, io.h);
-        check_drive(&drive_at(p, io, 0.0), &format!("at t = {t} s"))?;
+        check_drive(&drive_at(p, io, 0.0), format_args!("at t = {t} s"))?;
         let end = drive_at(p, io, h);
-        check_drive(&end, &format!("interpolated to t = {} s", t + h))?;
+        check_drive(&end, format_args!("interpolated to t = {} s", t + h))?;
         let (state, _) = advance(&self.params, self.state, h, |tau| drive_at(p, io, tau));
         self.state = state;
         self.check_state(t + h)?;

@@ -43,6 +43,13 @@ pub struct HookRigid {
     /// quasi-static stress), at [`peak_stations`] then the 16 stations of
     /// `von_mises_along`, six components each.
     modal: Option<ModalFilter>,
+    /// The quasi-static section loads' working list (kept: a step
+    /// allocates nothing).
+    #[serde(skip)]
+    section_loads: Vec<f64>,
+    /// The same, or the modal filter's, six per station (kept likewise).
+    #[serde(skip)]
+    section_rows: Vec<[f64; 6]>,
 }
 
 /// Stations the stress is reported at: the peak search's, then the 16 of
@@ -51,9 +58,11 @@ fn stress_stations(p: &HookParams) -> impl Iterator<Item = f64> + '_ {
     peak_stations(p).chain((0..crate::regions::STRESS_STATIONS).map(|k| station_fraction(k) * p.length))
 }
 
-/// The quasi-static section loads at [`stress_stations`], flattened.
-fn quasi_static_loads(p: &HookParams, e: &Evaluation, d: &Drive) -> Vec<f64> {
-    stress_stations(p).flat_map(|s| hook_frame_load(p, e, d, s)).collect()
+/// The quasi-static section loads at [`stress_stations`], flattened into
+/// `out` (six components per station).
+fn quasi_static_loads(p: &HookParams, e: &Evaluation, d: &Drive, out: &mut Vec<f64>) {
+    out.clear();
+    out.extend(stress_stations(p).flat_map(|s| hook_frame_load(p, e, d, s)));
 }
 
 /// The circular frequency of the stress mode, rad/s (None: quasi-static).
@@ -147,12 +156,16 @@ impl HookRigid {
     }
 
     fn write_outputs(&mut self, ports: &HookPorts, values: &mut Values, e: &Evaluation, d: &Drive) {
-        let loads: Vec<[f64; 6]> = match &self.modal {
-            Some(m) => m.value.chunks_exact(6).map(|c| std::array::from_fn(|i| c[i])).collect(),
+        let mut loads = std::mem::take(&mut self.section_rows);
+        let flat = match &self.modal {
+            Some(m) => &m.value,
             None => {
-                quasi_static_loads(&self.params, e, d).chunks_exact(6).map(|c| std::array::from_fn(|i| c[i])).collect()
+                quasi_static_loads(&self.params, e, d, &mut self.section_loads);
+                &self.section_loads
             }
         };
+        loads.clear();
+        loads.extend(flat.chunks_exact(6).map(|c| -> [f64; 6] { std::array::from_fn(|i| c[i]) }));
         let p = &self.params;
         let o = &ports.outputs;
         let [theta, theta_rate, psi, psi_rate] = self.joints;
@@ -200,6 +213,7 @@ impl HookRigid {
         for (r, load) in o.von_mises_along.iter().zip(&loads[peaks..]) {
             values.set_real(*r, von_mises_of(&sec, load));
         }
+        self.section_rows = loads;
         for (k, r) in o.station_along.iter().enumerate() {
             values.set_real(*r, crate::regions::station_fraction(k) * p.length);
         }
@@ -255,14 +269,18 @@ impl Unit for HookRigid {
             peak_location: 0.0,
             phase: Default::default(),
             modal: None,
+            section_loads: Vec::new(),
+            section_rows: Vec::new(),
         };
         let d = read_drive(ports, start_time, |r| values.real(r), |_| 0.0);
         check_drive(&d, "at initialization")?;
         let mut scratch = unit.tangential;
         let e = evaluate(&unit.params, &unit.law, &unit.joints, &d, &mut scratch, 0.0);
         refuse_a_start_in_the_deck("hook-rigid", e.gap, &unit.params, &d)?;
-        unit.modal = stress_mode_omega(&unit.params)
-            .map(|w| ModalFilter::new(w, unit.params.stress_mode_damping, &quasi_static_loads(&unit.params, &e, &d)));
+        let mut start = Vec::new();
+        quasi_static_loads(&unit.params, &e, &d, &mut start);
+        unit.modal =
+            stress_mode_omega(&unit.params).map(|w| ModalFilter::new(w, unit.params.stress_mode_damping, &start));
         unit.write_outputs(ports, values, &e, &d);
         Ok(unit)
     }
@@ -298,7 +316,8 @@ impl Unit for HookRigid {
         }
         let (e, d) = last.expect("at least one sub-step");
         if let Some(m) = &mut self.modal {
-            m.advance(&quasi_static_loads(&self.params, &e, &d), io.h);
+            quasi_static_loads(&self.params, &e, &d, &mut self.section_loads);
+            m.advance(&self.section_loads, io.h);
         }
         self.write_outputs(ports, io.values, &e, &d);
         Ok(())

@@ -15,26 +15,29 @@ use std::f64::consts::TAU;
 pub const PROFILE_POINTS: usize = 36;
 
 /// Profile (x, z) in the axle frame, m, from the mid-plane ring nodes
-/// `rings` (one or two rings, averaged) at positions `x`.
+/// `rings` (one or two rings, averaged) at positions `x`; `polar` is a
+/// working list the caller keeps, so that a step allocates nothing.
 pub fn profile(
     rings: &[Vec<usize>],
     x: &[Vector3<f64>],
     centre: &Vector3<f64>,
     q: &UnitQuaternion<f64>,
+    polar: &mut Vec<(f64, f64)>,
 ) -> [(f64, f64); PROFILE_POINTS] {
     let n = rings[0].len();
-    // (angle from +x towards -z, radius) of each ring node in the axle frame.
-    let mut polar: Vec<(f64, f64)> = (0..n)
-        .map(|i| {
-            let p = rings.iter().map(|r| x[r[i]] - centre).sum::<Vector3<f64>>() / rings.len() as f64;
-            let local = q.inverse() * p;
-            ((-local.z).atan2(local.x).rem_euclid(TAU), local.x.hypot(local.z))
-        })
-        .collect();
-    polar.sort_by(|a, b| a.0.total_cmp(&b.0));
+    // (angle from +x towards -z, radius) of each ring node in the axle
+    // frame, after a slot for the closing point before 0.
+    polar.clear();
+    polar.push((0.0, 0.0));
+    polar.extend((0..n).map(|i| {
+        let p = rings.iter().map(|r| x[r[i]] - centre).sum::<Vector3<f64>>() / rings.len() as f64;
+        let local = q.inverse() * p;
+        ((-local.z).atan2(local.x).rem_euclid(TAU), local.x.hypot(local.z))
+    }));
+    polar[1..].sort_unstable_by(|a, b| a.0.total_cmp(&b.0));
     // Close the ring: the last node before 0 and the first after 2 pi.
-    let (first, last) = (polar[0], polar[n - 1]);
-    polar.insert(0, (last.0 - TAU, last.1));
+    let (first, last) = (polar[1], polar[n]);
+    polar[0] = (last.0 - TAU, last.1);
     polar.push((first.0 + TAU, first.1));
     std::array::from_fn(|k| {
         let alpha = TAU * k as f64 / PROFILE_POINTS as f64;

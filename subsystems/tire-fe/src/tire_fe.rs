@@ -55,10 +55,13 @@ pub struct TireFePorts {
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct TireFe {
     pub model: Model,
+    /// The profile's working list (kept: no allocation per step).
+    #[serde(skip)]
+    profile_polar: Vec<(f64, f64)>,
 }
 
 impl TireFe {
-    fn write(&self, ports: &TireFePorts, values: &mut Values, k: &Kinematics, cable: (Vector3<f64>, Vector3<f64>)) {
+    fn write(&mut self, ports: &TireFePorts, values: &mut Values, k: &Kinematics, cable: (Vector3<f64>, Vector3<f64>)) {
         let m = &self.model;
         let p = &m.p;
         let e = &m.eval;
@@ -118,7 +121,8 @@ impl TireFe {
         values.set_real(ports.added_mass, m.added_mass);
         values.set_real(ports.stable_step, m.stable_step);
         values.set_real(ports.inflated_radius, m.inflated_radius);
-        for (i, (x, z)) in profile(&m.mesh.mid_rings, &m.x, &k.r, &k.q).into_iter().enumerate() {
+        for (i, (x, z)) in profile(&m.mesh.mid_rings, &m.x, &k.r, &k.q, &mut self.profile_polar).into_iter().enumerate()
+        {
             values.set_real(ports.profile_x[i], x);
             values.set_real(ports.profile_z[i], z);
         }
@@ -190,7 +194,7 @@ impl Unit for TireFe {
     fn initialize(ports: &TireFePorts, values: &mut Values, _t0: f64) -> Result<Self, UnitError> {
         let p = ports.params.read(values)?;
         let k = axle_kinematics(&ports.shared.axle, |r| values.real(r))?;
-        let unit = Self { model: Model::new(p, &k)? };
+        let mut unit = Self { model: Model::new(p, &k)?, profile_polar: Vec::new() };
         let cable = ports.shared.cable.load(|r| values.real(r))?;
         unit.write(ports, values, &k, cable);
         Ok(unit)

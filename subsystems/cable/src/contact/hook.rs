@@ -70,6 +70,10 @@ pub struct HookContact {
     /// elements).
     #[serde(default)]
     pub stuck: Vec<usize>,
+    /// The previous evaluation's `stuck`, kept so that neither list is
+    /// reallocated per sub-step.
+    #[serde(skip)]
+    previously_stuck: Vec<usize>,
     /// Elements a..b left to the engaged throat ([`super::throat`]): the
     /// spans' end elements and the nodes riding on the hook.
     #[serde(default)]
@@ -115,6 +119,7 @@ impl HookContact {
             state: vec![TangentialState::default(); elements * HEAD_CAPSULE_COUNT],
             elastic_before: 0.0,
             stuck: Vec::new(),
+            previously_stuck: Vec::new(),
             skip: None,
             records: Vec::new(),
         }
@@ -167,7 +172,8 @@ impl HookContact {
         }
         let mut weighted = Vector3::zeros();
         let mut by_region = [0.0; HEAD_CAPSULE_COUNT];
-        let previously_stuck = std::mem::take(&mut self.stuck);
+        std::mem::swap(&mut self.stuck, &mut self.previously_stuck);
+        self.stuck.clear();
         let longest = rope.longest_element;
         let skips = longest.is_finite() && longest > 0.0;
         let reach = bound + self.radius + if skips { longest } else { 0.0 };
@@ -239,7 +245,7 @@ impl HookContact {
             e += 1;
         }
         // Stick springs of elements that left the head's reach let go.
-        for e in previously_stuck {
+        for &e in &self.previously_stuck {
             if !self.stuck.contains(&e) {
                 self.state[e * HEAD_CAPSULE_COUNT..(e + 1) * HEAD_CAPSULE_COUNT].fill(TangentialState::default());
             }

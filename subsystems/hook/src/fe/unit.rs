@@ -87,6 +87,21 @@ struct Exchange {
     peak_element: usize,
 }
 
+/// A sub-step's working arrays, kept between sub-steps so that none is
+/// allocated per step; their contents mean nothing between calls.
+#[derive(Debug, Clone, Default)]
+struct Scratch {
+    /// This sub-step's nodal loads (swapped with `previous_loads` at its end).
+    loads: Vec<NodalLoad>,
+    /// The free nodes' positions, centred velocities and damping forces
+    /// for the structural damping.
+    x: Vec<Vector3<f64>>,
+    v: Vec<Vector3<f64>>,
+    f: Vec<Vector3<f64>>,
+    /// Each element's von Mises stress at its two ends, Pa (the outputs).
+    ends: Vec<[f64; 2]>,
+}
+
 /// The FE hook unit.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct HookFe {
@@ -99,6 +114,9 @@ pub struct HookFe {
     nodes: Vec<NodeState>,
     integrator: CentralDifference,
     previous_loads: Vec<NodalLoad>,
+    /// Buffers a sub-step fills and reuses (no allocation per step).
+    #[serde(skip)]
+    scratch: Scratch,
     /// Joint angles at t_n and rates at t_{n-1/2}, rad and rad/s.
     theta: f64,
     psi: f64,
@@ -165,7 +183,9 @@ impl HookFe {
 
         // 2. elements (elastic, and viscous on the deformation's change
         // over the last sub-step)
-        let mut loads = vec![NodalLoad::default(); n];
+        let mut loads = std::mem::take(&mut self.scratch.loads);
+        loads.clear();
+        loads.resize(n, NodalLoad::default());
         let lag = self.integrator.previous_step;
         for (k, b) in self.mesh.beams.iter().enumerate() {
             let damped = b
@@ -193,13 +213,17 @@ impl HookFe {
             s.integrator.centred_velocity(&s.nodes[i], &s.integration_masses[i], &s.previous_loads[i])
         };
         if self.fe.structural_damping > 0.0 {
-            let v: Vec<Vector3<f64>> = (1..n).map(|i| velocity(self, i)[0]).collect();
-            let m = &self.mesh.masses[1..];
-            let x: Vec<Vector3<f64>> = self.nodes[1..].iter().map(|s| s.position).collect();
-            let (f, power) = structural_damping(&x, &v, m, self.fe.structural_damping);
-            for (l, fi) in loads[1..].iter_mut().zip(&f) {
+            let mut sc = std::mem::take(&mut self.scratch);
+            sc.v.clear();
+            sc.v.extend((1..n).map(|i| velocity(self, i)[0]));
+            sc.x.clear();
+            sc.x.extend(self.nodes[1..].iter().map(|s| s.position));
+            sc.f.resize(n - 1, Vector3::zeros());
+            let power = structural_damping(&sc.x, &sc.v, &self.mesh.masses[1..], self.fe.structural_damping, &mut sc.f);
+            for (l, fi) in loads[1..].iter_mut().zip(&sc.f) {
                 l.force += fi;
             }
+            self.scratch = sc;
             self.dissipated += power * dt;
         }
 
@@ -305,7 +329,7 @@ impl HookFe {
         r0.position = d1.r;
         r0.orientation = f1.q;
         r0.angular_velocity = (d.w + d1.w) * 0.5 + f1.u1 * theta_rate + f1.u2 * psi_rate;
-        self.previous_loads = loads;
+        self.scratch.loads = std::mem::replace(&mut self.previous_loads, loads);
         Ok(x)
     }
 
@@ -328,7 +352,7 @@ impl HookFe {
     }
 
     /// Writes every output at the current state with drive `d` (t_{n+1}).
-    fn write_outputs(&self, ports: &HookFePorts, values: &mut Values, d: &Drive) -> Result<(), UnitError> {
+    fn write_outputs(&mut self, ports: &HookFePorts, values: &mut Values, d: &Drive) -> Result<(), UnitError> {
         let p = &self.params;
         let o = &ports.common.outputs;
         let x = &self.last;
@@ -358,7 +382,8 @@ impl HookFe {
         let potential: f64 =
             self.nodes.iter().zip(&self.mesh.masses).map(|(n, m)| m.mass * p.gravity * n.position.z).sum();
         let mut strain = 0.0;
-        let mut ends = Vec::with_capacity(self.mesh.beams.len());
+        let mut ends = std::mem::take(&mut self.scratch.ends);
+        ends.clear();
         let mut now = (0.0, 0usize);
         for (k, b) in self.mesh.beams.iter().enumerate() {
             let r = b.response(&self.nodes).map_err(|e| UnitError::new(format!("hook-fe: element {k}: {e}")))?;
@@ -395,6 +420,7 @@ impl HookFe {
             let (e, frac) = self.mesh.locate(station_fraction(k) * p.length);
             values.set_real(*r, ends[e][0] * (1.0 - frac) + ends[e][1] * frac);
         }
+        self.scratch.ends = ends;
         for (k, r) in o.station_along.iter().enumerate() {
             values.set_real(*r, crate::regions::station_fraction(k) * p.length);
         }
@@ -433,7 +459,13 @@ impl HookFe {
 /// (swinging, flying) is not damped. The inertia of a straight chain is
 /// singular about its axis, where the nodes' velocities carry no rotation,
 /// so that axis is regularized by 1e-9 of the trace.
-fn structural_damping(x: &[Vector3<f64>], v: &[Vector3<f64>], m: &[NodalMass], alpha: f64) -> (Vec<Vector3<f64>>, f64) {
+fn structural_damping(
+    x: &[Vector3<f64>],
+    v: &[Vector3<f64>],
+    m: &[NodalMass],
+    alpha: f64,
+    f: &mut [Vector3<f64>],
+) -> f64 {
     let total: f64 = m.iter().map(|m| m.mass).sum();
     let cm = x.iter().zip(m).map(|(x, m)| x * m.mass).sum::<Vector3<f64>>() / total;
     let v_cm = v.iter().zip(m).map(|(v, m)| v * m.mass).sum::<Vector3<f64>>() / total;
@@ -447,17 +479,12 @@ fn structural_damping(x: &[Vector3<f64>], v: &[Vector3<f64>], m: &[NodalMass], a
     inertia += nalgebra::Matrix3::identity() * (1e-9 * inertia.trace());
     let omega = inertia.lu().solve(&h).unwrap_or_else(Vector3::zeros);
     let mut power = 0.0;
-    let f = x
-        .iter()
-        .zip(v)
-        .zip(m)
-        .map(|((x, v), m)| {
-            let slip = v - (v_cm + omega.cross(&(x - cm)));
-            power += alpha * m.mass * slip.norm_squared();
-            slip * (-alpha * m.mass)
-        })
-        .collect();
-    (f, power)
+    for (((x, v), m), f) in x.iter().zip(v).zip(m).zip(f) {
+        let slip = v - (v_cm + omega.cross(&(x - cm)));
+        power += alpha * m.mass * slip.norm_squared();
+        *f = slip * (-alpha * m.mass);
+    }
+    power
 }
 
 /// The node nearest the far end of the head-shank junction capsule (the
@@ -553,6 +580,7 @@ impl Unit for HookFe {
             nodes,
             integrator: CentralDifference::new(start_time, 0.0),
             previous_loads: vec![NodalLoad::default(); n],
+            scratch: Scratch::default(),
             theta: params.initial_theta,
             psi: params.initial_psi,
             theta_rate: params.initial_theta_rate,
