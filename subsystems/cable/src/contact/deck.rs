@@ -41,22 +41,19 @@ impl DeckContact {
         self.elastic_energy = 0.0;
         self.normal_force = 0.0;
         let limit = self.height + self.radius;
-        for i in 0..rope.nodes() {
-            if rope.x[i].z >= limit || rope.inv_mass[i] == 0.0 {
-                if self.state[i] != TangentialState::default() {
-                    self.state[i] = TangentialState::default();
-                }
+        // Zipped, so that the sweep over every node (most of them clear of
+        // the deck) costs no bounds checks; a clear node's stick spring is
+        // reset without first comparing it.
+        let nodes = rope.x.iter().zip(&rope.v).zip(&rope.inv_mass).zip(&rope.mass);
+        for ((((x, v), w), m), (f, state)) in nodes.zip(rope.force.iter_mut().zip(self.state.iter_mut())) {
+            if x.z >= limit || *w == 0.0 {
+                *state = TangentialState::default();
                 continue;
             }
-            let point = ContactPoint {
-                gap: rope.x[i].z - limit,
-                normal: Vector3::z_axis(),
-                relative_velocity: rope.v[i],
-                mass: rope.mass[i],
-            };
-            let c = self.law.evaluate(&point, dt, &mut self.state[i]);
-            rope.force[i] += c.force;
-            dissipated += -c.viscous * rope.v[i].z * dt + c.friction_work;
+            let point = ContactPoint { gap: x.z - limit, normal: Vector3::z_axis(), relative_velocity: *v, mass: *m };
+            let c = self.law.evaluate(&point, dt, state);
+            *f += c.force;
+            dissipated += -c.viscous * v.z * dt + c.friction_work;
             self.elastic_energy += c.elastic_energy;
             self.normal_force += c.normal;
         }
