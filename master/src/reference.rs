@@ -7,8 +7,17 @@ use nalgebra::{Matrix2, SymmetricEigen, Vector2};
 pub trait Reference: Send {
     /// The signal names it provides.
     fn signals(&self) -> &'static [&'static str];
-    /// All signals at time `t` (s), in the order of [`Reference::signals`].
-    fn at(&self, t: f64) -> Vec<f64>;
+    /// All signals at time `t` (s) into `out` (one slot per signal, in
+    /// the order of [`Reference::signals`]): what the metrics call every
+    /// step, so it writes into their buffer.
+    fn write_at(&self, t: f64, out: &mut [f64]);
+
+    /// All signals at time `t` (s), as a new list.
+    fn at(&self, t: f64) -> Vec<f64> {
+        let mut out = vec![0.0; self.signals().len()];
+        self.write_at(t, &mut out);
+        out
+    }
 }
 
 /// Free vibration of the two-mass oscillator (wall-k1-m1-kc-m2-k2-wall), by
@@ -51,7 +60,7 @@ impl Reference for TwoMassOscillator {
         &["x1", "v1", "x2", "v2"]
     }
 
-    fn at(&self, t: f64) -> Vec<f64> {
+    fn write_at(&self, t: f64, out: &mut [f64]) {
         let (mut x, mut v) = (Vector2::zeros(), Vector2::zeros());
         for i in 0..2 {
             let (s, c) = (self.omega[i] * t).sin_cos();
@@ -61,7 +70,7 @@ impl Reference for TwoMassOscillator {
             x += self.shapes.column(i) * q;
             v += self.shapes.column(i) * qd;
         }
-        vec![x[0], v[0], x[1], v[1]]
+        out.copy_from_slice(&[x[0], v[0], x[1], v[1]]);
     }
 }
 

@@ -124,6 +124,25 @@ fn the_other_levels_step_without_allocating() {
     );
 }
 
+/// The master's two non-iterative algorithms on the split two-mass
+/// oscillator (the benchmark of `tailhook bench`, with its closed-form
+/// reference metrics): Jacobi in one thread and Gauss-Seidel. Regressions:
+/// Jacobi collected its units' results into a list every step, and the
+/// reference solution returned a new list every step. Not the iterative
+/// algorithm: it saves each unit's state every step, and a unit's
+/// fmi2GetFMUstate clones the unit (5 allocations per step for a two-mass
+/// half, measured).
+#[test]
+fn jacobi_and_gauss_seidel_step_without_allocating() {
+    for (algorithm, extrapolation) in [("jacobi", 0), ("gauss-seidel", 1)] {
+        assert_allocation_free(
+            "scenarios/verification/two_mass_oscillator.toml",
+            &[("master.algorithm", algorithm.into()), ("master.extrapolation", extrapolation.into())],
+            1000,
+        );
+    }
+}
+
 /// Recording at 1 kHz: the master's allocations per recorded sample (one
 /// sample per 10 steps here). Every message is written as text into a
 /// reused buffer; what is left is the MCAP writer's own (its chunk index

@@ -5,7 +5,6 @@
 
 use super::History;
 use crate::system::{InputSource, System, UnitFailure, UnitHandle};
-use std::time::Instant;
 use tailhook_interfaces::import::FmuState;
 
 /// Wire histories, the extrapolation order, and what was predicted for the
@@ -131,16 +130,26 @@ pub(crate) fn set_inputs(u: &mut UnitHandle, histories: &[History], order: usize
     u.write_inputs(derivatives).map_err(|e| UnitFailure { unit: u.name.clone(), time: t, message: e.to_string() })
 }
 
+/// The clock units' steps are timed with: the processor's time-stamp
+/// counter where it is steady (quanta), a few nanoseconds a reading, where
+/// the system clock cost a quarter of the two-mass benchmark's macro step
+/// (two readings per unit-step, ~20 ns each on this VM).
+fn unit_clock() -> &'static quanta::Clock {
+    static CLOCK: std::sync::OnceLock<quanta::Clock> = std::sync::OnceLock::new();
+    CLOCK.get_or_init(quanta::Clock::new)
+}
+
 /// fmi2DoStep on a unit and reading its outputs (refusing non-finite ones).
 /// Its wall time is charged to the unit (setting inputs is the master's).
 pub(crate) fn advance(u: &mut UnitHandle, t: f64, h: f64) -> Result<(), UnitFailure> {
-    let started = Instant::now();
+    let clock = unit_clock();
+    let started = clock.raw();
     if let Err(e) = u.instance.do_step(t, h, false) {
         return Err(stepped_short(u, t, e));
     }
     u.read_outputs().map_err(|m| UnitFailure { unit: u.name.clone(), time: t + h, message: m })?;
     u.steps += 1;
-    u.busy += started.elapsed();
+    u.busy += clock.delta(started, clock.raw());
     Ok(())
 }
 

@@ -46,12 +46,26 @@ fn pass(
             coupler::advance(u, t, h)
         };
         // Every unit steps; the first failure in unit order is reported, so
-        // the outcome does not depend on thread timing.
-        let results: Vec<Result<(), UnitFailure>> = match pool {
-            Some(pool) => pool.install(|| sys.units.par_iter_mut().map(step_one).collect()),
-            None => sys.units.iter_mut().map(step_one).collect(),
-        };
-        results.into_iter().collect::<Result<(), _>>()?;
+        // the outcome does not depend on thread timing. In one thread no
+        // list of results is made (a step allocates nothing).
+        match pool {
+            Some(pool) => {
+                let results: Vec<Result<(), UnitFailure>> =
+                    pool.install(|| sys.units.par_iter_mut().map(step_one).collect());
+                results.into_iter().collect::<Result<(), _>>()?;
+            }
+            None => {
+                let mut first = None;
+                for u in sys.units.iter_mut() {
+                    if let Err(e) = step_one(u) {
+                        first.get_or_insert(e);
+                    }
+                }
+                if let Some(e) = first {
+                    return Err(e);
+                }
+            }
+        }
     }
     for ui in 0..sys.units.len() {
         coupler::publish(sys, &mut c.histories, ui, t + h);

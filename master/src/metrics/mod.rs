@@ -64,6 +64,9 @@ struct Metric {
 pub struct Metrics {
     items: Vec<Metric>,
     reference: Option<Box<dyn Reference>>,
+    /// The reference's signals at the last observation (kept: a step
+    /// allocates nothing).
+    reference_values: Vec<f64>,
 }
 
 impl Metrics {
@@ -196,13 +199,20 @@ impl Metrics {
                 before_stop,
             });
         }
-        Ok(Self { items, reference })
+        let reference_values = vec![0.0; reference.as_ref().map_or(0, |r| r.signals().len())];
+        Ok(Self { items, reference, reference_values })
     }
 
     /// Takes the system's outputs at time `t` into account.
     pub fn observe(&mut self, t: f64, sys: &System) {
         let needs_reference = self.items.iter().any(|m| m.reference.is_some());
-        let reference = if needs_reference { self.reference.as_ref().map(|r| r.at(t)) } else { None };
+        let reference = match &self.reference {
+            Some(r) if needs_reference => {
+                r.write_at(t, &mut self.reference_values);
+                Some(&self.reference_values)
+            }
+            _ => None,
+        };
         let out = |(u, o): (usize, usize)| sys.units[u].output_values[o];
         for k in 0..self.items.len() {
             let (before, rest) = self.items.split_at_mut(k);

@@ -3,6 +3,7 @@
 //! Exit status: 0 success, 1 a run that failed (a unit error; the recording is
 //! still valid), 2 bad input (scenario, plugin, arguments).
 
+mod bench;
 mod check;
 mod converge;
 mod describe;
@@ -113,6 +114,26 @@ enum Command {
         #[arg(long)]
         isolate: bool,
     },
+    /// Measure the master's cost per macro step beside Ecos, FMPy and
+    /// libcosim on the same exported FMUs (those whose Python package is
+    /// installed), and with --arrest the arrested landing at each fidelity.
+    Bench {
+        /// Macro steps per timed block.
+        #[arg(long, default_value_t = 100_000)]
+        steps: u64,
+        /// Timed blocks per master; the fastest counts (wall times on a
+        /// shared VM vary by up to 2x).
+        #[arg(long, default_value_t = 5)]
+        repeat: u32,
+        /// The Python with ecospy, fmpy and libcosimpy (default:
+        /// target/fmpy-venv/bin/python, else python3).
+        #[arg(long)]
+        python: Option<PathBuf>,
+        /// Also time this arrest scenario at each hook and cable level
+        /// (e.g. scenarios/paper/engagement.toml).
+        #[arg(long)]
+        arrest: Option<PathBuf>,
+    },
     /// Draw the PNG figures of a run folder or a sweep folder into DIR/plots/.
     Plot { dir: PathBuf },
     /// Write DIR/report.html, one self-contained page, for a run folder (the
@@ -195,6 +216,9 @@ fn main() -> ExitCode {
             ssp_export(&scenario, &output, &set, cli.quiet)
         }
         Command::Plot { dir } => plot::main(&dir, cli.quiet),
+        Command::Bench { steps, repeat, python, arrest } => {
+            bench::main(steps, repeat, python.as_deref(), arrest.as_deref(), cli.quiet)
+        }
         Command::Report { dir } => report::main(&dir, cli.quiet),
         Command::Sweep { action: Some(SweepAction::Merge { dir }), .. } => sweep::merge(&dir, cli.quiet),
         Command::Sweep { action: None, file: Some(file), out, jobs, shard, isolate } => {
