@@ -131,9 +131,17 @@ pub(crate) fn set_inputs(u: &mut UnitHandle, histories: &[History], order: usize
 }
 
 /// The clock units' steps are timed with: the processor's time-stamp
-/// counter where it is steady (quanta), a few nanoseconds a reading, where
-/// the system clock cost a quarter of the two-mass benchmark's macro step
-/// (two readings per unit-step, ~20 ns each on this VM).
+/// counter where it is steady (quanta), where the system clock cost a
+/// quarter of the two-mass benchmark's macro step (two readings per
+/// unit-step, ~20 ns each on this VM).
+///
+/// Even so a reading costs a tenth of that step on a VM, so a unit is
+/// timed on one step in [`TIMED_EVERY`] after its first 100, each timed
+/// step standing for that many: an unbiased estimate of its wall time
+/// (whose error is a few of its steps' cost over a run), as a sampling
+/// profiler's.
+const TIMED_EVERY: u64 = 8;
+
 fn unit_clock() -> &'static quanta::Clock {
     static CLOCK: std::sync::OnceLock<quanta::Clock> = std::sync::OnceLock::new();
     CLOCK.get_or_init(quanta::Clock::new)
@@ -142,14 +150,21 @@ fn unit_clock() -> &'static quanta::Clock {
 /// fmi2DoStep on a unit and reading its outputs (refusing non-finite ones).
 /// Its wall time is charged to the unit (setting inputs is the master's).
 pub(crate) fn advance(u: &mut UnitHandle, t: f64, h: f64) -> Result<(), UnitFailure> {
+    let weight = match u.steps {
+        0..100 => 1,
+        n if n % TIMED_EVERY == 0 => TIMED_EVERY as u32,
+        _ => 0,
+    };
     let clock = unit_clock();
-    let started = clock.raw();
+    let started = if weight > 0 { clock.raw() } else { 0 };
     if let Err(e) = u.instance.do_step(t, h, false) {
         return Err(stepped_short(u, t, e));
     }
     u.read_outputs().map_err(|m| UnitFailure { unit: u.name.clone(), time: t + h, message: m })?;
     u.steps += 1;
-    u.busy += clock.delta(started, clock.raw());
+    if weight > 0 {
+        u.busy += clock.delta(started, clock.raw()) * weight;
+    }
     Ok(())
 }
 

@@ -141,6 +141,9 @@ struct Simulated {
     failure: Option<UnitFailure>,
     ended_by: Option<(String, f64)>,
     interrupted: Option<i32>,
+    /// Wall time of the macro-step loop alone (no loading, initialization
+    /// or summary), s.
+    stepping_s: f64,
 }
 
 pub fn run(scenario: &Scenario, opts: &RunOptions) -> Result<RunOutcome, RunError> {
@@ -167,9 +170,14 @@ pub fn run(scenario: &Scenario, opts: &RunOptions) -> Result<RunOutcome, RunErro
     }
     let simulated = match failure {
         None => simulate(&mut run, &clock, algo.as_mut(), control.as_mut(), opts.progress, wall),
-        Some(f) => {
-            Simulated { steps_taken: 0, until: clock.start, failure: Some(f), ended_by: None, interrupted: None }
-        }
+        Some(f) => Simulated {
+            steps_taken: 0,
+            until: clock.start,
+            failure: Some(f),
+            ended_by: None,
+            interrupted: None,
+            stepping_s: 0.0,
+        },
     };
     run.observers.finish(simulated.until);
     let summary = summarize(scenario, &run, &simulated, algo.as_ref(), control.as_ref(), wall);
@@ -266,7 +274,15 @@ fn simulate(
     wall: Instant,
 ) -> Simulated {
     let Prepared { sys, observers, .. } = run;
-    let mut out = Simulated { steps_taken: 0, until: clock.start, failure: None, ended_by: None, interrupted: None };
+    let stepping = Instant::now();
+    let mut out = Simulated {
+        steps_taken: 0,
+        until: clock.start,
+        failure: None,
+        ended_by: None,
+        interrupted: None,
+        stepping_s: 0.0,
+    };
     observers.start(sys, clock.start, clock.step);
     let mut bar = Progress::new(progress, clock);
     let mut next_record = clock.start + clock.record_every;
@@ -329,6 +345,7 @@ fn simulate(
     }
     bar.finish();
     out.until = t;
+    out.stepping_s = stepping.elapsed().as_secs_f64();
     out
 }
 
@@ -396,6 +413,7 @@ fn summarize(
         "macro_steps": simulated.steps_taken,
         "simulated_time_s": simulated_s,
         "wall_time_s": wall_s,
+        "stepping_wall_time_s": simulated.stepping_s,
         "real_time_factor": simulated_s / wall_s.max(1e-12),
         "units": units,
     });

@@ -138,7 +138,8 @@ pub struct UnitHandle {
     pub input_derivatives: [Vec<f64>; 2],
     /// The order arguments of fmi2SetRealInputDerivatives: all 1, all 2.
     pub derivative_orders: [Vec<i32>; 2],
-    /// Macro steps taken and wall time spent in fmi2DoStep and I/O.
+    /// Macro steps taken and wall time spent in fmi2DoStep and reading the
+    /// outputs (estimated from a sample of the steps: coupler::advance).
     pub steps: u64,
     pub busy: Duration,
     /// The time (s) at which the unit ended the run (fmi2DoStep returned

@@ -7,14 +7,13 @@
 //! is exported as an SSP archive, so every master runs the same FMU
 //! binaries. Each master's figure is the wall time of a block of macro
 //! steps divided by their number, after the same number of steps of
-//! warm-up in the Python masters; tailhook's is the difference between
-//! runs of N and 2N steps, so that loading, initialization and the
-//! summary cancel. Speed is measured here, never asserted in a test.
+//! warm-up in the Python masters; tailhook's is the run's macro-step loop
+//! alone (`stepping_wall_time_s` of its summary). The fastest of R blocks
+//! counts. Speed is measured here, never asserted in a test.
 
 use crate::Outcome;
 use std::path::Path;
 use std::process::Command;
-use std::time::Instant;
 use tailhook_master::{RunOptions, scenario};
 
 /// The built-in scenario `tailhook run` runs when given none.
@@ -175,31 +174,25 @@ fn two_mass(bare: bool) -> Result<String, String> {
     toml::to_string(&doc).map_err(|e| e.to_string())
 }
 
-/// Seconds per macro step of `text`: runs of `steps` and 2 `steps`, the
-/// difference over `steps` (one sample recorded, at the stop).
+/// Seconds per macro step of `text` over `steps` steps: the run's
+/// `stepping_wall_time_s` (its macro-step loop alone) over the steps (one
+/// sample recorded, at the stop).
 fn tailhook_per_step(text: &str, steps: u64, dir: &Path) -> Result<f64, String> {
-    let wall = |n: u64| -> Result<f64, String> {
-        let mut s = scenario::parse(text, Path::new("<two-mass bench>"), Path::new(".")).map_err(|e| e.to_string())?;
-        let stop = n as f64 * STEP;
-        let edits = [("stop_time", stop), ("record_every", stop)];
-        let mut doc: toml::Table = toml::from_str(text).map_err(|e| e.to_string())?;
-        if let Some(m) = doc.get_mut("master").and_then(|m| m.as_table_mut()) {
-            for (k, v) in edits {
-                m.insert(k.into(), v.into());
-            }
-        }
-        s = scenario::parse(&toml::to_string(&doc).map_err(|e| e.to_string())?, &s.file, &s.base_dir)
-            .map_err(|e| e.to_string())?;
-        let opts = RunOptions { out_dir: dir.join(format!("tailhook-{n}")), ..Default::default() };
-        let start = Instant::now();
-        let outcome = tailhook_master::run(&s, &opts).map_err(|e| e.to_string())?;
-        if let Some(f) = outcome.failure {
-            return Err(format!("the two-mass bench run failed: {f:?}"));
-        }
-        Ok(start.elapsed().as_secs_f64())
-    };
-    let (short, long) = (wall(steps)?, wall(2 * steps)?);
-    Ok((long - short).max(0.0) / steps as f64)
+    let stop = steps as f64 * STEP;
+    let mut doc: toml::Table = toml::from_str(text).map_err(|e| e.to_string())?;
+    if let Some(m) = doc.get_mut("master").and_then(|m| m.as_table_mut()) {
+        m.insert("stop_time".into(), stop.into());
+        m.insert("record_every".into(), stop.into());
+    }
+    let text = toml::to_string(&doc).map_err(|e| e.to_string())?;
+    let s = scenario::parse(&text, Path::new("<two-mass bench>"), Path::new(".")).map_err(|e| e.to_string())?;
+    let opts = RunOptions { out_dir: dir.join("tailhook"), ..Default::default() };
+    let outcome = tailhook_master::run(&s, &opts).map_err(|e| e.to_string())?;
+    if let Some(f) = outcome.failure {
+        return Err(format!("the two-mass bench run failed: {f:?}"));
+    }
+    let stepping = outcome.summary["stepping_wall_time_s"].as_f64().ok_or("no stepping_wall_time_s in the summary")?;
+    Ok(stepping / steps as f64)
 }
 
 /// The arrested landing at each hook and cable level (point tires): wall
@@ -218,12 +211,12 @@ fn arrest_table(file: &Path, dir: &Path) -> Result<(), String> {
                 (scenario::key_path("units.cable.plugin")?, toml::Value::from(cable)),
             ];
             let s = scenario::load_with(file, &edits).map_err(|e| e.to_string())?;
-            let init = initialization_time(file, &edits, s.spec.master.macro_step, dir)?;
             let opts = RunOptions { out_dir: dir.join(format!("{hook}-{cable}")), ..Default::default() };
             let outcome = tailhook_master::run(&s, &opts).map_err(|e| e.to_string())?;
             let summary = &outcome.summary;
             let wall = summary["wall_time_s"].as_f64().unwrap_or(f64::NAN);
             let simulated = summary["simulated_time_s"].as_f64().unwrap_or(f64::NAN);
+            let stepping = summary["stepping_wall_time_s"].as_f64().unwrap_or(f64::NAN);
             let units = summary["units"].as_object().cloned().unwrap_or_default();
             let share = |name: &str| units.get(name).and_then(|u| u["wall_time_s"].as_f64()).unwrap_or(0.0);
             let all: f64 = units.values().filter_map(|u| u["wall_time_s"].as_f64()).sum();
@@ -237,30 +230,13 @@ fn arrest_table(file: &Path, dir: &Path) -> Result<(), String> {
                 pct(c),
                 pct(h),
                 pct(all - c - h),
-                pct((wall - all - init).max(0.0)),
-                pct(init)
+                pct((stepping - all).max(0.0)),
+                pct((wall - stepping).max(0.0))
             );
         }
     }
-    println!("(shares of the wall time: the units' steps, the master's stepping, recording and books, and loading and");
-    println!(" initializing, the pendant's settling on its supports among it; x real = simulated / wall seconds)");
+    println!("(shares of the wall time: the units' steps; master: the rest of the macro-step loop (coupling, books,");
+    println!(" recording); init: loading, initializing (the pendant settles on its supports) and the summary;");
+    println!(" x real = simulated / wall seconds)");
     Ok(())
-}
-
-/// Loading and initializing the scenario `file` with `edits` (a run
-/// stopped after one macro step of `step` s), s.
-fn initialization_time(
-    file: &Path,
-    edits: &[(Vec<String>, toml::Value)],
-    step: f64,
-    dir: &Path,
-) -> Result<f64, String> {
-    let mut edits = edits.to_vec();
-    edits.push((scenario::key_path("master.stop_time")?, step.into()));
-    edits.push((scenario::key_path("master.record_every")?, step.into()));
-    let short = scenario::load_with(file, &edits).map_err(|e| e.to_string())?;
-    let opts = RunOptions { out_dir: dir.join("init"), ..Default::default() };
-    let start = Instant::now();
-    tailhook_master::run(&short, &opts).map_err(|e| e.to_string())?;
-    Ok(start.elapsed().as_secs_f64())
 }
