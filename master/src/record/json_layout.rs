@@ -133,25 +133,17 @@ impl JsonLayout {
     /// Writes the message for time `t` and `values` (in the order of the
     /// names) as JSON text into `out`; non-finite numbers become null.
     pub fn write_message(&self, t: f64, values: &[f64], out: &mut String) {
-        use std::fmt::Write;
         out.clear();
-        let number = |out: &mut String, x: f64| {
-            if x.is_finite() {
-                // Debug is the shortest round-trip form, with an exponent for
-                // very small or large values: always a valid JSON number.
-                let _ = write!(out, "{x:?}");
-            } else {
-                out.push_str("null");
-            }
-        };
+        let mut digits = ryu::Buffer::new();
         for (k, slot) in self.order.iter().enumerate() {
             out.push_str(&self.fragments[k]);
-            number(out, slot.map_or(t, |i| values[i]));
+            push_number(out, &mut digits, slot.map_or(t, |i| values[i]));
         }
         out.push_str(&self.fragments[self.fragments.len() - 1]);
     }
 
-    /// The message for time `t` and values in the order of the names.
+    /// The message for time `t` and values in the order of the names (a
+    /// JSON tree; [`JsonLayout::write_message`] is what a recording uses).
     pub fn message(&self, t: f64, values: &[f64]) -> Value {
         let mut msg = self.template.clone();
         msg["t"] = json!(t);
@@ -226,5 +218,17 @@ mod tests {
         let l = JsonLayout::new(&["a", "a.b"]);
         let m = l.message(0.0, &[1.0, 2.0]);
         assert_eq!(m, json!({"t": 0.0, "a": 1.0, "a.b": 2.0}));
+    }
+}
+
+/// A JSON number: ryu's shortest round-trip form (with an exponent for very
+/// small or large values, always a valid JSON number), null where not
+/// finite. ryu, not `{:?}`: the formatting machinery was a third of the
+/// cost of recording the arrest at 1 kHz.
+pub(crate) fn push_number(out: &mut String, digits: &mut ryu::Buffer, x: f64) {
+    if x.is_finite() {
+        out.push_str(digits.format_finite(x));
+    } else {
+        out.push_str("null");
     }
 }

@@ -334,15 +334,9 @@ impl Scene {
     }
 }
 
-/// A JSON number: the shortest round-trip form (Debug, with an exponent
-/// where that is shorter), null where not finite, as the unit channels.
+/// A JSON number, as the unit channels write them.
 fn push_number(out: &mut String, x: f64) {
-    use std::fmt::Write;
-    if x.is_finite() {
-        let _ = write!(out, "{x:?}");
-    } else {
-        out.push_str("null");
-    }
+    super::json_layout::push_number(out, &mut ryu::Buffer::new(), x);
 }
 
 /// `{"x":..,"y":..,"z":..}`.
