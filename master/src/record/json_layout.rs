@@ -188,6 +188,18 @@ fn schema_of(v: &Value) -> Value {
     }
 }
 
+/// A JSON number: ryu's shortest round-trip form (with an exponent for very
+/// small or large values, always a valid JSON number), null where not
+/// finite. ryu, not `{:?}`: the formatting machinery was a third of the
+/// cost of recording the arrest at 1 kHz.
+pub(crate) fn push_number(out: &mut String, digits: &mut ryu::Buffer, x: f64) {
+    if x.is_finite() {
+        out.push_str(digits.format_finite(x));
+    } else {
+        out.push_str("null");
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -218,17 +230,5 @@ mod tests {
         let l = JsonLayout::new(&["a", "a.b"]);
         let m = l.message(0.0, &[1.0, 2.0]);
         assert_eq!(m, json!({"t": 0.0, "a": 1.0, "a.b": 2.0}));
-    }
-}
-
-/// A JSON number: ryu's shortest round-trip form (with an exponent for very
-/// small or large values, always a valid JSON number), null where not
-/// finite. ryu, not `{:?}`: the formatting machinery was a third of the
-/// cost of recording the arrest at 1 kHz.
-pub(crate) fn push_number(out: &mut String, digits: &mut ryu::Buffer, x: f64) {
-    if x.is_finite() {
-        out.push_str(digits.format_finite(x));
-    } else {
-        out.push_str("null");
     }
 }
