@@ -64,10 +64,21 @@ impl UnitError {
 
 /// Inputs as polynomials in time over the current step: value and first and
 /// second derivative at the step's start, as the master set them.
-#[derive(Debug, Clone, Default, PartialEq, Serialize, serde::Deserialize)]
+#[derive(Debug, Default, PartialEq, Serialize, serde::Deserialize)]
 pub struct InputDerivatives {
     /// `[d/dt, d2/dt2]` per Real value reference (zero for non-inputs).
     pub(crate) by_vr: Vec<[f64; 2]>,
+}
+
+/// By hand for `clone_from`, which reuses the list (see `Values`).
+impl Clone for InputDerivatives {
+    fn clone(&self) -> Self {
+        Self { by_vr: self.by_vr.clone() }
+    }
+
+    fn clone_from(&mut self, source: &Self) {
+        self.by_vr.clone_from(&source.by_vr);
+    }
 }
 
 impl InputDerivatives {

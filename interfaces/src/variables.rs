@@ -22,12 +22,33 @@ pub struct BooleanRef(pub u32);
 pub struct StringRef(pub u32);
 
 /// Every variable's current value, indexed by value reference per base type.
-#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[derive(Debug, PartialEq, Default, Serialize, Deserialize)]
 pub struct Values {
     pub reals: Vec<f64>,
     pub integers: Vec<i32>,
     pub booleans: Vec<bool>,
     pub strings: Vec<String>,
+}
+
+/// By hand for `clone_from`, which reuses the lists (a saved FMU state is
+/// overwritten every step by the iterative master); the derived one
+/// would allocate them anew.
+impl Clone for Values {
+    fn clone(&self) -> Self {
+        Self {
+            reals: self.reals.clone(),
+            integers: self.integers.clone(),
+            booleans: self.booleans.clone(),
+            strings: self.strings.clone(),
+        }
+    }
+
+    fn clone_from(&mut self, source: &Self) {
+        self.reals.clone_from(&source.reals);
+        self.integers.clone_from(&source.integers);
+        self.booleans.clone_from(&source.booleans);
+        self.strings.clone_from(&source.strings);
+    }
 }
 
 impl Values {

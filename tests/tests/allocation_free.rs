@@ -124,17 +124,18 @@ fn the_other_levels_step_without_allocating() {
     );
 }
 
-/// The master's two non-iterative algorithms on the split two-mass
-/// oscillator (the benchmark of `tailhook bench`, with its closed-form
-/// reference metrics): Jacobi in one thread and Gauss-Seidel. Regressions:
-/// Jacobi collected its units' results into a list every step, and the
-/// reference solution returned a new list every step. Not the iterative
-/// algorithm: it saves each unit's state every step, and a unit's
-/// fmi2GetFMUstate clones the unit (5 allocations per step for a two-mass
-/// half, measured).
+/// The master's algorithms on the split two-mass oscillator (the benchmark
+/// of `tailhook bench`, with its closed-form reference metrics): Jacobi in
+/// one thread, Gauss-Seidel, and the iterative one, which saves every
+/// unit's state every step. Regressions: Jacobi collected its units'
+/// results into a list every step, the reference solution returned a new
+/// list every step, and fmi2GetFMUstate built a new state copy to
+/// overwrite the one it was given (5 allocations per step for a two-mass
+/// half). A unit with lists of its own still allocates when saved: its
+/// derived `clone_from` clones them anew.
 #[test]
-fn jacobi_and_gauss_seidel_step_without_allocating() {
-    for (algorithm, extrapolation) in [("jacobi", 0), ("gauss-seidel", 1)] {
+fn every_algorithm_steps_without_allocating() {
+    for (algorithm, extrapolation) in [("jacobi", 0), ("gauss-seidel", 1), ("iterative", 2)] {
         assert_allocation_free(
             "scenarios/verification/two_mass_oscillator.toml",
             &[("master.algorithm", algorithm.into()), ("master.extrapolation", extrapolation.into())],

@@ -218,3 +218,20 @@ fn a_refused_parameter_is_bad_input_for_run_as_for_check() {
         serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
     assert_eq!(s["status"], "failed");
 }
+
+/// `tailhook bench` prints the two tailhook rows with a positive cost per
+/// macro step, and says plainly when the Python masters cannot run (a
+/// Python that does not exist) instead of failing. What it measures is
+/// speed, which no test asserts; this holds its table's shape.
+#[test]
+fn bench_prints_the_masters_table_without_python() {
+    let o = tailhook(&["bench", "--steps", "2000", "--repeat", "1", "--python", "/nonexistent/python"]);
+    let out = text(&o.stdout);
+    assert!(o.status.success(), "{out}{}", text(&o.stderr));
+    for row in ["tailhook, Gauss-Seidel", "tailhook bare"] {
+        let line = out.lines().find(|l| l.starts_with(row)).unwrap_or_else(|| panic!("no row {row}: {out}"));
+        let us: f64 = line.split_whitespace().rev().nth(2).and_then(|x| x.parse().ok()).expect("us / step");
+        assert!(us > 0.0 && us.is_finite(), "{line}");
+    }
+    assert!(out.contains("no Python masters: /nonexistent/python does not run"), "{out}");
+}

@@ -35,6 +35,21 @@ impl<U: Unit> SavedState<U> {
         }
     }
 
+    /// Overwrites this state with the instance's, reusing its memory: what
+    /// fmi2GetFMUstate does with a state the importer hands back (the
+    /// iterative master saves every unit every step). Every field is
+    /// `clone_from`ed, so a unit whose own `clone_from` reuses memory
+    /// (plain numbers, or a hand-written one) saves without allocating.
+    fn refresh(&mut self, inst: &Instance<U>) {
+        self.guid.clone_from(&inst.desc.guid);
+        self.phase = inst.phase;
+        self.values.clone_from(&inst.values);
+        self.derivatives.clone_from(&inst.derivatives);
+        self.unit.clone_from(&inst.unit);
+        self.time = inst.time;
+        self.start_time = inst.start_time;
+    }
+
     /// Refuses a decoded state that is not one this instance could have
     /// saved. Regression (found by the fuzzer, tests/tests/fuzz.rs): a state
     /// one flipped bit away from a real one decoded as "step complete" with no
@@ -94,11 +109,10 @@ pub unsafe fn get_fmu_state<U: Unit>(c: fmi2Component, state: *mut fmi2FMUstate)
             if state.is_null() {
                 return Err(CallError::error("FMUstate pointer is null"));
             }
-            let saved = SavedState::of(inst);
             if (*state).is_null() {
-                *state = Box::into_raw(Box::new(saved)) as fmi2FMUstate;
+                *state = Box::into_raw(Box::new(SavedState::of(inst))) as fmi2FMUstate;
             } else {
-                *((*state) as *mut SavedState<U>) = saved;
+                (*((*state) as *mut SavedState<U>)).refresh(inst);
             }
             Ok(fmi2Status::fmi2OK)
         })
