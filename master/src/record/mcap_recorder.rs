@@ -2,8 +2,10 @@
 //! JSON schema, timestamps = simulation time in ns (Foxglove reads them as
 //! Unix-epoch ns: a run starts at 1970-01-01T00:00:00).
 //!
-//! The MCAP writer finishes the file (summary, footer) in [`Recorder::end`]
-//! and again on drop, so a run that fails or panics still leaves a valid file.
+//! The MCAP writer runs on a thread of its own from [`Recorder::begin`]
+//! (super::writer_thread: compression beside the steps); it finishes the
+//! file (summary, footer) in [`Recorder::end`] and again on drop, so a run
+//! that fails or panics still leaves a valid file.
 //! A run killed outright leaves the chunks closed so far: the first holds the
 //! schemas and channels, and one closes every [`super::FLUSH_EVERY_S`] of
 //! wall time, so a reader recovers all but the last second.
@@ -18,18 +20,16 @@ use std::path::{Path, PathBuf};
 
 pub struct McapRecorder {
     path: PathBuf,
+    /// The writer until [`Recorder::begin`] has added the channels; then it
+    /// moves onto its thread.
     writer: Option<mcap::Writer<BufWriter<File>>>,
+    thread: Option<super::writer_thread::WriterThread>,
     channels: Vec<(u16, JsonLayout)>,
     /// Per unit with String outputs: its text channel and the unit's index.
     text_channels: Vec<(u16, usize)>,
     master: Option<(u16, JsonLayout)>,
     sequence: u32,
     metadata: BTreeMap<String, String>,
-    /// Reused message text: the unit channels', then the scene update's
-    /// and the frame transforms', and the String outputs' (bytes).
-    text: String,
-    scene_text: (String, String),
-    strings: Vec<u8>,
     scene: Scene,
     /// Channels of the scene update and the frame transforms.
     scene_channels: Option<(u16, u16)>,
@@ -63,14 +63,12 @@ impl McapRecorder {
         Ok(Self {
             path: path.into(),
             writer: Some(writer),
+            thread: None,
             channels: Vec::new(),
             text_channels: Vec::new(),
             master: None,
             sequence: 0,
             metadata,
-            text: String::new(),
-            scene_text: Default::default(),
-            strings: Vec::new(),
             scene,
             scene_channels: None,
             cadence: Default::default(),
@@ -163,70 +161,59 @@ impl Recorder for McapRecorder {
         }
         // Schemas and channels in a chunk of their own, on disk before the
         // first step: a recording cut short anywhere stays decodable.
-        w.flush().map_err(io_err)
+        w.flush().map_err(io_err)?;
+        let writer = self.writer.take().expect("writer is open until begin");
+        self.thread = Some(super::writer_thread::WriterThread::spawn(writer)?);
+        Ok(())
     }
 
     fn record(&mut self, ticks: i64, sys: &System, master_values: &[f64]) -> std::io::Result<()> {
-        let w = self.writer.as_mut().expect("writer is open until end");
+        // No thread: `begin` failed (its error is the run's) and nothing
+        // more can be written.
+        let Some(w) = self.thread.as_mut() else {
+            return Err(std::io::Error::other("the recording did not begin"));
+        };
         let t = crate::scenario::Clock::seconds(ticks);
+        let sequence = self.sequence;
+        let header = |channel_id: u16| mcap::records::MessageHeader {
+            channel_id,
+            sequence,
+            log_time: ticks.max(0) as u64,
+            publish_time: ticks.max(0) as u64,
+        };
+        // Each message is formatted into a buffer the writer thread hands
+        // back (bytes; text through an empty String made of them).
+        let text_buffer = |w: &super::writer_thread::WriterThread| String::from_utf8(w.buffer()).unwrap_or_default();
         let master = self.master.iter().map(|(c, l)| (c, l, master_values));
         let units = self.channels.iter().zip(&sys.units).map(|((c, l), u)| (c, l, u.output_values.as_slice()));
         for (channel, layout, values) in units.chain(master) {
-            layout.write_message(t, values, &mut self.text);
-            w.write_to_known_channel(
-                &mcap::records::MessageHeader {
-                    channel_id: *channel,
-                    sequence: self.sequence,
-                    log_time: ticks.max(0) as u64,
-                    publish_time: ticks.max(0) as u64,
-                },
-                self.text.as_bytes(),
-            )
-            .map_err(io_err)?;
+            let mut text = text_buffer(w);
+            layout.write_message(t, values, &mut text);
+            w.send(header(*channel), text.into_bytes())?;
         }
         for &(channel, ui) in &self.text_channels {
             let u = &sys.units[ui];
-            let out = &mut self.strings;
-            out.clear();
+            let mut out = w.buffer();
             // t is finite (a clock reading), so Debug's form is a JSON number.
-            std::io::Write::write_fmt(out, format_args!("{{\"t\":{t:?}"))?;
+            std::io::Write::write_fmt(&mut out, format_args!("{{\"t\":{t:?}"))?;
             for (s, text) in u.texts.outputs.iter().zip(&u.texts.output_values) {
                 out.push(b',');
-                serde_json::to_writer(&mut *out, &s.name).map_err(std::io::Error::other)?;
+                serde_json::to_writer(&mut out, &s.name).map_err(std::io::Error::other)?;
                 out.push(b':');
-                serde_json::to_writer(&mut *out, text).map_err(std::io::Error::other)?;
+                serde_json::to_writer(&mut out, text).map_err(std::io::Error::other)?;
             }
             out.push(b'}');
-            w.write_to_known_channel(
-                &mcap::records::MessageHeader {
-                    channel_id: channel,
-                    sequence: self.sequence,
-                    log_time: ticks.max(0) as u64,
-                    publish_time: ticks.max(0) as u64,
-                },
-                out,
-            )
-            .map_err(io_err)?;
+            w.send(header(channel), out)?;
         }
         if let Some((scene, tf)) = self.scene_channels {
-            let (update, transforms) = &mut self.scene_text;
-            self.scene.write_messages(ticks, sys, update, transforms);
-            for (channel, message) in [(scene, &*update), (tf, &*transforms)] {
-                w.write_to_known_channel(
-                    &mcap::records::MessageHeader {
-                        channel_id: channel,
-                        sequence: self.sequence,
-                        log_time: ticks.max(0) as u64,
-                        publish_time: ticks.max(0) as u64,
-                    },
-                    message.as_bytes(),
-                )
-                .map_err(io_err)?;
-            }
+            let (mut update, mut transforms) = (text_buffer(w), text_buffer(w));
+            self.scene.write_messages(ticks, sys, &mut update, &mut transforms);
+            w.send(header(scene), update.into_bytes())?;
+            w.send(header(tf), transforms.into_bytes())?;
         }
         self.sequence = self.sequence.wrapping_add(1);
         if self.cadence.due() {
-            w.flush().map_err(io_err)?;
+            w.flush()?;
             if let Some(f) = &mut self.forecast {
                 let bytes = std::fs::metadata(&self.path).map_or(0, |m| m.len());
                 if let Some(warning) = f.check(ticks, bytes) {
@@ -241,6 +228,9 @@ impl Recorder for McapRecorder {
         if let Some(mut w) = self.writer.take() {
             w.finish().map_err(io_err)?;
         }
-        Ok(())
+        match &mut self.thread {
+            Some(t) => t.finish(),
+            None => Ok(()),
+        }
     }
 }

@@ -8,6 +8,7 @@ pub(crate) mod json_layout;
 mod mcap_recorder;
 pub mod scene;
 pub mod size_forecast;
+mod writer_thread;
 
 pub use cadence::{FLUSH_EVERY_S, FlushCadence};
 pub use csv::CsvRecorder;

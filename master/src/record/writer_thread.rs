@@ -1,0 +1,153 @@
+//! The MCAP writer on a thread of its own, so that compressing the chunks
+//! (zstd, about half of recording's cost) runs beside the macro steps
+//! instead of inside them (issue 21: recording at 1 kHz was 12-13 % of the
+//! arrest's loop).
+//!
+//! The recorder formats each message into a buffer and sends it; the
+//! thread writes it into the MCAP writer and sends the buffer back for
+//! reuse, so that a recorded sample allocates nothing once the buffers
+//! exist. Both queues are bounded: a writer that falls behind makes the
+//! recorder wait rather than memory grow.
+//!
+//! Failure and end: the first write error is kept and returned by the
+//! next call (the run stops there, as with a write in its own thread; the
+//! thread writes nothing after it). [`WriterThread::finish`] and drop both
+//! end the thread, which finishes the file, so a run that fails or panics
+//! still leaves a valid recording; a run killed outright keeps the chunks
+//! the cadence flushes closed, as before.
+
+use mcap::records::MessageHeader;
+use std::fs::File;
+use std::io::BufWriter;
+use std::sync::mpsc::{Receiver, SyncSender, TrySendError, sync_channel};
+use std::sync::{Arc, Mutex};
+use std::thread::JoinHandle;
+
+/// Messages in flight between the recorder and the thread (the buffers in
+/// circulation: a sample of the arrest is 14 messages).
+const QUEUE: usize = 1024;
+
+type McapWriter = mcap::Writer<BufWriter<File>>;
+
+enum Job {
+    Message(MessageHeader, Vec<u8>),
+    /// Close the chunk, then say so (the file's size is then what was
+    /// recorded, for the size forecast).
+    Flush(SyncSender<()>),
+}
+
+/// The writer's thread and its queues.
+pub struct WriterThread {
+    jobs: Option<SyncSender<Job>>,
+    free: Receiver<Vec<u8>>,
+    failure: Arc<Mutex<Option<std::io::Error>>>,
+    handle: Option<JoinHandle<std::io::Result<()>>>,
+}
+
+fn io_err(e: mcap::McapError) -> std::io::Error {
+    match e {
+        mcap::McapError::Io(io) => io,
+        other => std::io::Error::other(other.to_string()),
+    }
+}
+
+impl WriterThread {
+    /// Moves `writer` (schemas and channels added) onto a new thread.
+    pub fn spawn(mut writer: McapWriter) -> std::io::Result<Self> {
+        let (jobs, inbox) = sync_channel::<Job>(QUEUE);
+        let (give_back, free) = sync_channel::<Vec<u8>>(QUEUE);
+        let failure = Arc::new(Mutex::new(None));
+        let failed = Arc::clone(&failure);
+        let handle = std::thread::Builder::new().name("tailhook-mcap".into()).spawn(move || {
+            let mut ok = true;
+            for job in inbox {
+                let result = match &job {
+                    Job::Message(header, data) if ok => writer.write_to_known_channel(header, data),
+                    Job::Flush(_) if ok => writer.flush(),
+                    _ => Ok(()),
+                };
+                if let Job::Flush(done) = &job {
+                    let _ = done.send(());
+                }
+                if let Err(e) = result {
+                    ok = false;
+                    *failed.lock().unwrap_or_else(|p| p.into_inner()) = Some(io_err(e));
+                }
+                if let Job::Message(_, data) = job {
+                    // The recorder takes it back; if it has enough, drop it.
+                    let _ = give_back.try_send(data);
+                }
+            }
+            // The recorder hung up (finish, or dropped while unwinding):
+            // summary and footer, a valid file whatever came before.
+            writer.finish().map(drop).map_err(io_err)
+        })?;
+        Ok(Self { jobs: Some(jobs), free, failure, handle: Some(handle) })
+    }
+
+    /// An empty buffer, a returned one where there is one.
+    pub fn buffer(&self) -> Vec<u8> {
+        let mut b = self.free.try_recv().unwrap_or_default();
+        b.clear();
+        b
+    }
+
+    /// The first write error the thread met, once.
+    fn check(&self) -> std::io::Result<()> {
+        match self.failure.lock().unwrap_or_else(|p| p.into_inner()).take() {
+            Some(e) => Err(e),
+            None => Ok(()),
+        }
+    }
+
+    fn submit(&mut self, job: Job) -> std::io::Result<()> {
+        self.check()?;
+        let jobs = self.jobs.as_ref().ok_or_else(|| std::io::Error::other("the recording was finished"))?;
+        match jobs.try_send(job) {
+            Ok(()) => Ok(()),
+            Err(TrySendError::Full(job)) => jobs.send(job).map_err(|_| self.gone()),
+            Err(TrySendError::Disconnected(_)) => Err(self.gone()),
+        }
+    }
+
+    /// The thread ended on its own: it can only have panicked.
+    fn gone(&self) -> std::io::Error {
+        std::io::Error::other("the recording's writer thread ended")
+    }
+
+    /// Queues one message.
+    pub fn send(&mut self, header: MessageHeader, data: Vec<u8>) -> std::io::Result<()> {
+        self.submit(Job::Message(header, data))
+    }
+
+    /// Closes the current chunk (the writer's flush) once everything queued
+    /// is written, and waits for it: the recording's cadence (every half
+    /// second of wall time), so the wait is rare, and the file on disk then
+    /// holds every sample so far.
+    pub fn flush(&mut self) -> std::io::Result<()> {
+        let (done, wait) = sync_channel(1);
+        self.submit(Job::Flush(done))?;
+        wait.recv().map_err(|_| self.gone())?;
+        self.check()
+    }
+
+    /// Ends the thread once everything queued is written, finishing the
+    /// file; the first error of any write, or of the finish.
+    pub fn finish(&mut self) -> std::io::Result<()> {
+        self.jobs = None;
+        let ended = match self.handle.take() {
+            Some(h) => {
+                h.join().unwrap_or_else(|_| Err(std::io::Error::other("the recording's writer thread panicked")))
+            }
+            None => Ok(()),
+        };
+        self.check()?;
+        ended
+    }
+}
+
+impl Drop for WriterThread {
+    fn drop(&mut self) {
+        let _ = self.finish();
+    }
+}
