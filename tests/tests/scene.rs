@@ -39,6 +39,31 @@ fn landing_scene_replays_the_units_outputs() {
     let frames: Vec<&str> =
         tf["transforms"].as_array().unwrap().iter().map(|f| f["child_frame_id"].as_str().unwrap()).collect();
     assert!(frames.contains(&"fuselage") && frames.contains(&"wheel_nlg") && !frames.contains(&"deck"), "{frames:?}");
+    // The messages are written as text, not through a JSON tree: every
+    // field Foxglove reads is there, with the scenario's values.
+    let deck = entities.iter().find(|e| e["id"] == "deck").unwrap();
+    assert_eq!(deck["frame_id"], "deck");
+    assert_eq!(deck["timestamp"]["sec"].as_i64(), Some(0));
+    assert_eq!(deck["timestamp"]["nsec"].as_u64(), Some(t_scene));
+    for group in ["arrows", "spheres", "cylinders", "lines", "triangles", "texts", "models", "metadata"] {
+        assert_eq!(deck[group].as_array().map(Vec::len), Some(0), "deck {group}");
+    }
+    let cube = &deck["cubes"][0];
+    let color: Vec<f64> = ["r", "g", "b", "a"].iter().map(|k| cube["color"][k].as_f64().unwrap()).collect();
+    assert_eq!(color, [0.35, 0.37, 0.4, 1.0]);
+    let unit_norm =
+        |q: &serde_json::Value| ["x", "y", "z", "w"].iter().map(|k| q[k].as_f64().unwrap().powi(2)).sum::<f64>();
+    assert!((unit_norm(&cube["pose"]["orientation"]) - 1.0).abs() < 1e-12, "{cube}");
+    assert!(cube["size"]["z"].as_f64().is_some());
+    let wheel_cylinder = &wheel["cylinders"][0];
+    assert_eq!(wheel_cylinder["bottom_scale"].as_f64(), Some(1.0));
+    assert!((unit_norm(&wheel_cylinder["pose"]["orientation"]) - 1.0).abs() < 1e-12, "{wheel_cylinder}");
+    let line = &strut["lines"][0];
+    assert!(line["thickness"].as_f64().unwrap() > 0.0 && line["color"]["a"].as_f64().is_some(), "{line}");
+    let fuselage = tf["transforms"].as_array().unwrap().iter().find(|f| f["child_frame_id"] == "fuselage").unwrap();
+    assert_eq!(fuselage["parent_frame_id"], "deck");
+    assert!((unit_norm(&fuselage["rotation"]) - 1.0).abs() < 1e-12, "{fuselage}");
+    assert!(fuselage["translation"]["z"].as_f64().is_some(), "{fuselage}");
 }
 
 #[test]

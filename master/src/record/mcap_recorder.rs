@@ -38,7 +38,7 @@ pub struct McapRecorder {
     forecast: Option<super::size_forecast::SizeForecast>,
 }
 
-fn io_err(e: mcap::McapError) -> std::io::Error {
+pub(super) fn io_err(e: mcap::McapError) -> std::io::Error {
     // The OS's error when there is one (ENOSPC, EIO): what the user acts on.
     match e {
         mcap::McapError::Io(io) => io,

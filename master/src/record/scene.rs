@@ -279,7 +279,7 @@ impl Scene {
                     out.push_str(r#""type":0,"pose":{"position":{"x":0.0,"y":0.0,"z":0.0},"orientation":"#);
                     push_quaternion(out, [1.0, 0.0, 0.0, 0.0]);
                     out.push_str(r#"},"thickness":"#);
-                    push_number(out, it.thickness);
+                    super::json_layout::push_number(out, &mut ryu::Buffer::new(), it.thickness);
                     out.push_str(r#","scale_invariant":false,"points":["#);
                     for (i, p) in it.points.iter().enumerate() {
                         if i > 0 {
@@ -303,14 +303,9 @@ impl Scene {
                 }
             }
             let c = it.color;
-            out.push_str(r#""color":{"r":"#);
-            for (i, (name, x)) in [("r", c[0]), ("g", c[1]), ("b", c[2]), ("a", c[3])].into_iter().enumerate() {
-                if i > 0 {
-                    let _ = write!(out, r#","{name}":"#);
-                }
-                push_number(out, x);
-            }
-            out.push_str("}}]}");
+            out.push_str(r#""color":"#);
+            push_object(out, &[("r", c[0]), ("g", c[1]), ("b", c[2]), ("a", c[3])]);
+            out.push_str("}]}");
             if it.orientation.is_some() {
                 let out = &mut *transforms;
                 if !first_transform {
@@ -334,29 +329,31 @@ impl Scene {
     }
 }
 
-/// A JSON number, as the unit channels write them.
-fn push_number(out: &mut String, x: f64) {
-    super::json_layout::push_number(out, &mut ryu::Buffer::new(), x);
+/// A JSON object of numbers, `{"k":v,...}`, each number as the unit
+/// channels write them.
+fn push_object(out: &mut String, fields: &[(&str, f64)]) {
+    let mut digits = ryu::Buffer::new();
+    out.push('{');
+    for (i, (name, x)) in fields.iter().enumerate() {
+        if i > 0 {
+            out.push(',');
+        }
+        out.push('"');
+        out.push_str(name);
+        out.push_str("\":");
+        super::json_layout::push_number(out, &mut digits, *x);
+    }
+    out.push('}');
 }
 
 /// `{"x":..,"y":..,"z":..}`.
 fn push_xyz(out: &mut String, p: [f64; 3]) {
-    out.push_str(r#"{"x":"#);
-    push_number(out, p[0]);
-    out.push_str(r#","y":"#);
-    push_number(out, p[1]);
-    out.push_str(r#","z":"#);
-    push_number(out, p[2]);
-    out.push('}');
+    push_object(out, &[("x", p[0]), ("y", p[1]), ("z", p[2])]);
 }
 
 /// A (w, x, y, z) quaternion as Foxglove's `{"x":..,"y":..,"z":..,"w":..}`.
 fn push_quaternion(out: &mut String, q: [f64; 4]) {
-    push_xyz(out, [q[1], q[2], q[3]]);
-    out.pop();
-    out.push_str(r#","w":"#);
-    push_number(out, q[0]);
-    out.push('}');
+    push_object(out, &[("x", q[1]), ("y", q[2]), ("z", q[3]), ("w", q[0])]);
 }
 
 /// Hamilton product a b of (w, x, y, z) quaternions.

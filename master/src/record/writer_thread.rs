@@ -16,6 +16,7 @@
 //! still leaves a valid recording; a run killed outright keeps the chunks
 //! the cadence flushes closed, as before.
 
+use super::mcap_recorder::io_err;
 use mcap::records::MessageHeader;
 use std::fs::File;
 use std::io::BufWriter;
@@ -42,13 +43,6 @@ pub struct WriterThread {
     free: Receiver<Vec<u8>>,
     failure: Arc<Mutex<Option<std::io::Error>>>,
     handle: Option<JoinHandle<std::io::Result<()>>>,
-}
-
-fn io_err(e: mcap::McapError) -> std::io::Error {
-    match e {
-        mcap::McapError::Io(io) => io,
-        other => std::io::Error::other(other.to_string()),
-    }
 }
 
 impl WriterThread {
