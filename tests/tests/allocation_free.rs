@@ -25,7 +25,9 @@ const STEPS: u64 = 1000;
 
 /// At most this many allocations over the measured steps, per library:
 /// end-of-run formatting that depends on the values (see the module doc).
-/// Any per-step allocation gives at least 1,000.
+/// Measured: at most 2 (the master, steps 10,000-11,000 of the arrest) and
+/// 1 (cable-fe); 20 is 10x the larger. Any per-step allocation gives at
+/// least 1,000.
 const SLACK: u64 = 20;
 
 /// Runs `relative` with `edits` to `steps` macro steps, a sample recorded
