@@ -17,6 +17,7 @@ pub mod limits;
 pub mod metrics;
 pub mod observe;
 pub mod plot;
+pub mod study_plots;
 pub mod plugins;
 pub mod published;
 pub mod record;

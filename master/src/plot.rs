@@ -7,9 +7,9 @@ use std::path::Path;
 use std::sync::Once;
 
 /// The font family name the plots use.
-const FONT: &str = "tailhook-sans";
+pub(crate) const FONT: &str = "tailhook-sans";
 
-fn register_font() {
+pub(crate) fn register_font() {
     static REGISTER: Once = Once::new();
     REGISTER.call_once(|| {
         plotters::style::register_font(FONT, FontStyle::Normal, dejavu::sans::regular())
@@ -18,9 +18,9 @@ fn register_font() {
 }
 
 /// Width of the plot area, px (the legend goes to its right).
-const PLOT_WIDTH: u32 = 1000;
+pub(crate) const PLOT_WIDTH: u32 = 1000;
 /// Height of the image, px.
-const HEIGHT: u32 = 700;
+pub(crate) const HEIGHT: u32 = 700;
 /// Legend rows, px apart.
 const LEGEND_ROW: i32 = 24;
 
@@ -158,7 +158,7 @@ pub fn lines(path: &Path, title: &str, x_label: &str, y_label: &str, series: &[S
 
 /// An axis label: plain decimals for axes spanning 1e-2 to 1e4, else
 /// scientific (`span` the axis's largest magnitude).
-fn tick(v: f64, span: f64) -> String {
+pub(crate) fn tick(v: f64, span: f64) -> String {
     if (1e-2..1e4).contains(&span) {
         format!("{v:.3}").trim_end_matches('0').trim_end_matches('.').to_string()
     } else {

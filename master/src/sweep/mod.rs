@@ -3,15 +3,20 @@
 //! on a pool of worker threads, each run in its own folder
 //! `runs/run-NNNN/` (summary.json, recording.mcap), and writes the results
 //! table ([`table`]) and a manifest. Shards are for a batch scheduler's job
-//! array: `--shard K/N` in job K, then [`table::merge`] joins them.
+//! array: `--shard K/N` in job K, then [`merge`] joins them. A whole sweep
+//! or a merge also gets its [`statistics`] (the odds of a safe arrest,
+//! metric quantiles, effects) in sweep.json.
 
 mod child;
 pub mod plots;
+pub mod sampling;
+pub mod slurm;
 pub mod spec;
+pub mod statistics;
 pub mod table;
 
 pub use child::{Runner, TERM_GRACE_S};
-pub use spec::{Expand, RunSpec, Shard, Sweep, SweepPlot};
+pub use spec::{Design, Expand, PlotKind, RunSpec, Shard, Sweep, SweepPlot};
 
 use crate::run::{RunOptions, run};
 use crate::scenario::load_with;
@@ -94,9 +99,13 @@ pub fn run_sweep(sweep: &Sweep, opts: &SweepOptions) -> Result<SweepReport, Stri
     let rows: Vec<Row> = results.iter().map(|(r, _)| r.clone()).collect();
     let table = opts.out_dir.join(table_name(shard));
     table::write(&table, &sweep.keys, &metrics, &rows)?;
+    let statistics = match shard {
+        None => Some(statistics::compute(sweep, &table)?),
+        Some(_) => None,
+    };
     let manifest = Manifest {
-        sweep: sweep.file.clone(),
-        scenario: sweep.scenario.clone(),
+        sweep: absolute(&sweep.file),
+        scenario: absolute(&sweep.scenario),
         total_runs: sweep.runs.len(),
         shard,
         runs_in_table: rows.len(),
@@ -104,11 +113,33 @@ pub fn run_sweep(sweep: &Sweep, opts: &SweepOptions) -> Result<SweepReport, Stri
         jobs,
         wall_time_s: wall.elapsed().as_secs_f64(),
         run_wall_time_s: results.iter().map(|(r, t)| (r.index, *t)).collect(),
+        missing_shards: Vec::new(),
+        statistics,
     };
-    let path = opts.out_dir.join(manifest_name(shard));
-    let text = serde_json::to_string_pretty(&manifest).map_err(|e| e.to_string())?;
-    std::fs::write(&path, text + "\n").map_err(|e| format!("{}: {e}", path.display()))?;
+    write_manifest(&opts.out_dir.join(manifest_name(shard)), &manifest)?;
     Ok(SweepReport { table, manifest })
+}
+
+/// The path from the filesystem root where it exists, so a merge or a plot
+/// run from another folder (a Slurm job's) finds the sweep file.
+fn absolute(path: &Path) -> PathBuf {
+    std::fs::canonicalize(path).unwrap_or_else(|_| path.to_path_buf())
+}
+
+fn write_manifest(path: &Path, manifest: &Manifest) -> Result<(), String> {
+    let text = serde_json::to_string_pretty(manifest).map_err(|e| e.to_string())?;
+    std::fs::write(path, text + "\n").map_err(|e| format!("{}: {e}", path.display()))
+}
+
+/// Joins the shard tables in `dir` ([`table::merge`]; a partial folder
+/// gives the table of the shards present), computes the statistics and
+/// writes `dir/sweep.json`. Returns it and the shard count.
+pub fn merge(dir: &Path) -> Result<(Manifest, usize), String> {
+    let table::Merged { manifest: mut merged, shards } = table::merge(dir)?;
+    let sweep = Sweep::load(&merged.sweep).map_err(|e| format!("{e} (the sweep file of the shards in {})", dir.display()))?;
+    merged.statistics = Some(statistics::compute(&sweep, &dir.join(table_name(None)))?);
+    write_manifest(&dir.join(manifest_name(None)), &merged)?;
+    Ok((merged, shards))
 }
 
 /// One run into `out/runs/run-NNNN`, as a row.

@@ -1,9 +1,14 @@
 //! A sweep's figures: its `[[plots]]` (metrics against a swept key, one
-//! line per combination of the other keys, from the results table) and the
-//! scenario's time plots with one line per run.
+//! line per combination of the other keys, from the results table, or the
+//! verdict of each run over two keys), the scenario's time plots with one
+//! line per run, and for sampled studies a histogram of each limited
+//! metric with its bounds and a tornado of the inputs' effects on the
+//! verdict and on each limited metric.
 
-use super::Sweep;
-use super::table::table_name;
+use super::spec::{Design, PlotKind};
+use super::table::{Manifest, manifest_name, table_name};
+use super::{Sweep, statistics::Statistics};
+use crate::study_plots;
 use crate::figures::render_overlays;
 use crate::plot::{Series, lines};
 use crate::scenario::load;
@@ -20,7 +25,12 @@ pub fn render(sweep: &Sweep, dir: &Path) -> Result<Vec<PathBuf>, String> {
     let out = dir.join("plots");
     std::fs::create_dir_all(&out).map_err(|e| format!("{}: {e}", out.display()))?;
     let mut written = Vec::new();
-    for p in &sweep.plots {
+    for p in sweep.plots.iter().filter(|p| p.kind == PlotKind::Verdict) {
+        let path = out.join(format!("{}.png", p.name));
+        verdict_plot(sweep, p, &header, &rows, &table, &path)?;
+        written.push(path);
+    }
+    for p in sweep.plots.iter().filter(|p| p.kind == PlotKind::Lines) {
         let series = plot_series(sweep, p, &header, &rows, &table)?;
         let path = out.join(format!("{}.png", p.name));
         let y_label = match (&p.y_label, p.y.as_slice()) {
@@ -33,6 +43,13 @@ pub fn render(sweep: &Sweep, dir: &Path) -> Result<Vec<PathBuf>, String> {
         written.push(path);
     }
     let scenario = load(&sweep.scenario).map_err(|e| e.to_string())?;
+    if sweep.design != Design::Listed {
+        written.extend(study_figures(sweep, &scenario.spec.limits, &header, &rows, dir)?);
+        // Hundreds of sampled runs on one time plot read as a smear, and
+        // reading every recording back costs more than the study's figures:
+        // the runs' own plots are a `tailhook plot DIR/runs/run-NNNN` away.
+        return Ok(written);
+    }
     let runs: Vec<(PathBuf, String)> = sweep
         .runs
         .iter()
@@ -97,6 +114,103 @@ pub fn plot_series(
     Ok(series)
 }
 
+/// A `kind = "verdict"` plot: every judged run at its two keys' values.
+fn verdict_plot(
+    sweep: &Sweep,
+    p: &super::spec::SweepPlot,
+    header: &csv::StringRecord,
+    rows: &[csv::StringRecord],
+    table: &Path,
+    path: &Path,
+) -> Result<(), String> {
+    let col = |name: &str| {
+        header.iter().position(|h| h == name).ok_or_else(|| format!("{}: no column \"{name}\"", table.display()))
+    };
+    let (xc, yc) = (col(&p.x)?, col(&p.y[0])?);
+    let safe = col("safe").map_err(|e| format!("sweep plot \"{}\": {e} (the scenario has no [[limits]])", p.name))?;
+    let l = &sweep.labels;
+    let (mut ok, mut not) = (Vec::new(), Vec::new());
+    for r in rows {
+        let (Some(x), Some(y)) = (cell_number(&r[xc]), cell_number(&r[yc])) else { continue };
+        let point = (l.scaled(&p.x, x), l.scaled(&p.y[0], y));
+        match &r[safe] {
+            "true" => ok.push(point),
+            "false" => not.push(point),
+            _ => {}
+        }
+    }
+    let title = p.title.clone().unwrap_or_else(|| format!("Verdict of each run: {} against {}", l.axis(&p.y[0]), l.axis(&p.x)));
+    study_plots::verdict(path, &title, &l.axis(&p.x), &p.y_label.clone().unwrap_or_else(|| l.axis(&p.y[0])), &ok, &not)
+        .map_err(|e| format!("sweep plot \"{}\": {e}", p.name))
+}
+
+/// The statistics of the merged table in `dir` (sweep.json's).
+fn statistics(dir: &Path) -> Option<Statistics> {
+    let text = std::fs::read_to_string(dir.join(manifest_name(None))).ok()?;
+    serde_json::from_str::<Manifest>(&text).ok()?.statistics
+}
+
+/// Histograms of the limited metrics (sampled designs) and tornadoes of the
+/// effects on `safe` and on each limited metric.
+fn study_figures(
+    sweep: &Sweep,
+    limits: &[crate::limits::LimitSpec],
+    header: &csv::StringRecord,
+    rows: &[csv::StringRecord],
+    dir: &Path,
+) -> Result<Vec<PathBuf>, String> {
+    let out = dir.join("plots");
+    let l = &sweep.labels;
+    let mut written = Vec::new();
+    let mut limited: Vec<&str> = limits.iter().map(|x| x.metric.as_str()).collect();
+    limited.dedup();
+    if sweep.design == Design::Sampled {
+        for metric in &limited {
+            let Some(c) = header.iter().position(|h| h == *metric) else { continue };
+            let values: Vec<f64> = rows.iter().filter_map(|r| cell_number(&r[c])).map(|v| l.scaled(metric, v)).collect();
+            if values.is_empty() {
+                continue;
+            }
+            let marks: Vec<(f64, String)> = limits
+                .iter()
+                .filter(|x| x.metric == *metric)
+                .flat_map(|x| {
+                    let why = x.why.as_deref().map(|w| format!(": {w}")).unwrap_or_default();
+                    x.max.map(|m| (l.scaled(metric, m), format!("max{why}"))).into_iter().chain(
+                        x.min.map(|m| (l.scaled(metric, m), format!("min{why}"))),
+                    )
+                })
+                .collect();
+            let path = out.join(format!("histogram_{metric}.png"));
+            let title = format!("{} over {} runs", l.axis(metric), values.len());
+            let bins = ((values.len() as f64).sqrt().ceil() as usize).clamp(5, 40);
+            study_plots::histogram(&path, &title, &l.axis(metric), &values, bins, &marks)
+                .map_err(|e| format!("histogram of {metric}: {e}"))?;
+            written.push(path);
+        }
+    }
+    let Some(stats) = statistics(dir) else { return Ok(written) };
+    let targets: Vec<&str> = std::iter::once("safe").chain(limited.iter().copied()).collect();
+    for metric in targets {
+        let path = out.join(format!("tornado_{metric}.png"));
+        if let Some(effects) = stats.morris.get(metric) {
+            let items: Vec<(String, f64)> = effects.iter().map(|(k, e)| (l.axis(k), l.scaled(metric, e.mu_star))).collect();
+            let sigma: Vec<f64> = effects.values().map(|e| l.scaled(metric, e.sigma)).collect();
+            let title = format!("Morris screening: effect of each input on {} (bar mu*, line sigma)", l.axis(metric));
+            study_plots::tornado(&path, &title, "mean |elementary effect| over the input's quantile range", &items, Some(&sigma))
+                .map_err(|e| format!("tornado of {metric}: {e}"))?;
+            written.push(path);
+        } else if let Some(rho) = stats.rank_correlation.get(metric) {
+            let items: Vec<(String, f64)> = rho.iter().map(|(k, r)| (l.axis(k), *r)).collect();
+            let title = format!("Which input drives {}: rank correlation", l.axis(metric));
+            study_plots::tornado(&path, &title, "Spearman rank correlation", &items, None)
+                .map_err(|e| format!("tornado of {metric}: {e}"))?;
+            written.push(path);
+        }
+    }
+    Ok(written)
+}
+
 /// A table cell as a plotted number: a number, or a verdict's `true` /
 /// `false` as 1 / 0 (so `safe` plots against a swept key).
 fn cell_number(cell: &str) -> Option<f64> {
@@ -121,6 +235,9 @@ mod tests {
             keys: vec!["roll".into(), "height".into()],
             paths: vec![],
             runs: vec![],
+            expand: crate::sweep::Expand::Grid,
+            design: Design::Listed,
+            distributions: vec![],
             plots: vec![],
             labels,
             timeout_s: None,
@@ -152,7 +269,14 @@ mod tests {
         let (header, rows) =
             table("roll,height,descent_m\n0.0,0.035,0.10\n0.069813,0.035,0.12\n0.0,0.06,0.11\n0.069813,0.06,0.13\n");
         let p =
-            SweepPlot { name: "d".into(), title: None, x: "height".into(), y: vec!["descent_m".into()], y_label: None };
+            SweepPlot {
+            name: "d".into(),
+            title: None,
+            x: "height".into(),
+            y: vec!["descent_m".into()],
+            y_label: None,
+            kind: PlotKind::Lines,
+        };
         let series = plot_series(&s, &p, &header, &rows, Path::new("t.csv")).unwrap();
         let names: Vec<&str> = series.iter().map(|s| s.label.as_str()).collect();
         assert_eq!(names, ["roll 0 deg", "roll 4 deg"]);

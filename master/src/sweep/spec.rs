@@ -19,7 +19,23 @@
 //! sweep varies parameters, fidelity levels (plugin names) or master
 //! settings alike. Grid order: the first key varies slowest, so run numbers
 //! read like nested loops in the file's order.
+//!
+//! A sampled study draws its runs from distributions instead of lists
+//! ([`super::sampling`]):
+//!
+//! ```toml
+//! expand = "monte-carlo"               # or "latin-hypercube" (samples = N), "morris"
+//! samples = 400                        # monte-carlo, latin-hypercube: runs
+//! trajectories = 20                    # morris: runs = trajectories x (keys + 1)
+//! levels = 4                           # morris: quantile levels per key (even, default 4)
+//! seed = 1                             # the study's random stream
+//!
+//! [distributions]
+//! "units.uav.parameters.vz0" = { kind = "truncated-normal", mean = -4.5, sd = 0.5, min = -6.0, max = -3.0 }
+//! "units.hook.plugin" = { kind = "discrete", values = ["hook-rigid", "hook-fe"], weights = [3, 1] }
+//! ```
 
+use super::sampling::{self, Distribution, Trajectory};
 use crate::labels::Labels;
 use crate::scenario::{Edit, ScenarioError, key_path};
 use indexmap::IndexMap;
@@ -35,6 +51,31 @@ pub enum Expand {
     Grid,
     /// The k-th value of every list together; the lists have equal lengths.
     Zip,
+    /// `samples` independent draws from `[distributions]`.
+    MonteCarlo,
+    /// `samples` draws from `[distributions]`, one in each of N
+    /// equal-probability cells per key.
+    LatinHypercube,
+    /// Morris's elementary effects: `trajectories` one-at-a-time walks
+    /// through `[distributions]`' quantile levels, for screening.
+    Morris,
+}
+
+impl Expand {
+    fn sampled(self) -> bool {
+        !matches!(self, Self::Grid | Self::Zip)
+    }
+}
+
+/// How the runs were made, as the statistics need to know it.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Design {
+    /// Grid or zip of listed values.
+    Listed,
+    /// Monte Carlo or Latin hypercube: each run a draw of equal weight.
+    Sampled,
+    /// Morris trajectories (the runs in trajectory order).
+    Morris(Vec<Trajectory>),
 }
 
 #[derive(Debug, Clone, Deserialize)]
@@ -45,7 +86,18 @@ struct SweepFile {
     description: Option<String>,
     #[serde(default)]
     expand: Expand,
+    #[serde(default)]
     parameters: IndexMap<String, Vec<toml::Value>>,
+    #[serde(default)]
+    distributions: IndexMap<String, Distribution>,
+    #[serde(default)]
+    samples: Option<usize>,
+    #[serde(default)]
+    trajectories: Option<usize>,
+    #[serde(default)]
+    levels: Option<usize>,
+    #[serde(default)]
+    seed: Option<u64>,
     #[serde(default)]
     plots: Vec<SweepPlot>,
     #[serde(default)]
@@ -69,6 +121,22 @@ pub struct SweepPlot {
     pub y: Vec<String>,
     #[serde(default)]
     pub y_label: Option<String>,
+    /// What the figure shows (default `lines`).
+    #[serde(default)]
+    pub kind: PlotKind,
+}
+
+/// The kinds of sweep figure.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Default)]
+#[serde(rename_all = "kebab-case")]
+pub enum PlotKind {
+    /// The `y` metrics against the swept key `x`, one line per combination
+    /// of the other keys.
+    #[default]
+    Lines,
+    /// Each run at (`x`, `y[0]`), two swept keys, marked safe or not by its
+    /// verdict: where in the inputs the failures lie.
+    Verdict,
 }
 
 /// One run of a sweep: its number (0-based, stable across shards) and the
@@ -89,6 +157,12 @@ pub struct Sweep {
     pub keys: Vec<String>,
     pub paths: Vec<Vec<String>>,
     pub runs: Vec<RunSpec>,
+    /// How `expand` made the runs.
+    pub expand: Expand,
+    pub design: Design,
+    /// The sampled keys' distributions, in key order (empty for listed
+    /// values).
+    pub distributions: Vec<Distribution>,
     pub plots: Vec<SweepPlot>,
     /// How the plots show the swept keys and plotted metrics.
     pub labels: Labels,
@@ -107,55 +181,40 @@ impl Sweep {
             let key = e.path().to_string();
             ScenarioError::at(file, if key == "." { String::new() } else { key }, e.into_inner().message().trim())
         })?;
-        if spec.parameters.is_empty() {
-            return Err(ScenarioError::at(
-                file,
-                "parameters",
-                "expected at least one scenario key with a list of values",
-            ));
-        }
-        let mut paths = Vec::new();
-        for (key, values) in &spec.parameters {
-            let at = format!("parameters.\"{key}\"");
-            paths.push(key_path(key).map_err(|m| ScenarioError::at(file, at.clone(), m))?);
-            if values.is_empty() {
-                return Err(ScenarioError::at(file, at, "expected a non-empty list of values"));
-            }
-        }
-        let lists: Vec<&Vec<toml::Value>> = spec.parameters.values().collect();
-        let runs = match spec.expand {
-            Expand::Grid => grid(&lists),
-            Expand::Zip => {
-                let n = lists[0].len();
-                if let Some((key, l)) = spec.parameters.iter().find(|(_, l)| l.len() != n) {
-                    return Err(ScenarioError::at(
-                        file,
-                        format!("parameters.\"{key}\""),
-                        format!(
-                            "expand = \"zip\" needs lists of equal length: {} values, the first list has {n}",
-                            l.len()
-                        ),
-                    ));
-                }
-                (0..n).map(|k| lists.iter().map(|l| l[k].clone()).collect()).collect()
-            }
+        let (keys, runs, design) = if spec.expand.sampled() {
+            sampled_runs(file, &spec)?
+        } else {
+            listed_runs(file, &spec)?
         };
+        let mut paths = Vec::new();
+        for key in &keys {
+            let table = if spec.expand.sampled() { "distributions" } else { "parameters" };
+            paths.push(key_path(key).map_err(|m| ScenarioError::at(file, format!("{table}.\"{key}\""), m))?);
+        }
         for (i, p) in spec.plots.iter().enumerate() {
-            if !spec.parameters.contains_key(&p.x) {
+            if !keys.contains(&p.x) {
                 return Err(ScenarioError::at(
                     file,
                     format!("plots[{i}].x"),
-                    format!("\"{}\" is not a swept key (one of {:?})", p.x, spec.parameters.keys().collect::<Vec<_>>()),
+                    format!("\"{}\" is not a swept key (one of {keys:?})", p.x),
+                ));
+            }
+            if p.kind == PlotKind::Verdict && !(p.y.len() == 1 && keys.contains(&p.y[0])) {
+                return Err(ScenarioError::at(
+                    file,
+                    format!("plots[{i}].y"),
+                    format!("kind = \"verdict\" plots two swept keys: expected y = [one of {keys:?}]"),
                 ));
             }
         }
-        let plotted: Vec<&String> = spec.parameters.keys().chain(spec.plots.iter().flat_map(|p| &p.y)).collect();
+        let plotted: Vec<&String> = keys.iter().chain(spec.plots.iter().flat_map(|p| &p.y)).collect();
         for key in spec.labels.0.keys() {
-            if !plotted.contains(&key) {
+            if !plotted.contains(&key) && !spec.expand.sampled() {
                 return Err(ScenarioError::at(
                     file,
                     format!("labels.\"{key}\""),
                     format!("not a swept key or a plotted metric (one of {plotted:?})"),
+                    // (a sampled study also labels the metrics of its histograms)
                 ));
             }
         }
@@ -173,9 +232,12 @@ impl Sweep {
             file: file.into(),
             scenario: dir.join(&spec.scenario),
             description: spec.description,
-            keys: spec.parameters.keys().cloned().collect(),
+            keys,
             paths,
             runs: runs.into_iter().enumerate().map(|(index, values)| RunSpec { index, values }).collect(),
+            expand: spec.expand,
+            design,
+            distributions: spec.distributions.into_values().collect(),
             plots: spec.plots,
             labels,
             timeout_s: spec.timeout_s,
@@ -186,6 +248,112 @@ impl Sweep {
     pub fn edits(&self, run: &RunSpec) -> Vec<Edit> {
         self.paths.iter().cloned().zip(run.values.iter().cloned()).collect()
     }
+}
+
+type Expanded = (Vec<String>, Vec<Vec<toml::Value>>, Design);
+
+/// The runs of `grid` and `zip`: `[parameters]` lists, no distributions.
+fn listed_runs(file: &Path, spec: &SweepFile) -> Result<Expanded, ScenarioError> {
+    let expand = if spec.expand == Expand::Grid { "grid" } else { "zip" };
+    if let Some(key) = sampled_only_key(spec) {
+        return Err(ScenarioError::at(
+            file,
+            key,
+            format!("belongs to a sampled study (expand = \"monte-carlo\", \"latin-hypercube\" or \"morris\"), not expand = \"{expand}\""),
+        ));
+    }
+    if spec.parameters.is_empty() {
+        return Err(ScenarioError::at(file, "parameters", "expected at least one scenario key with a list of values"));
+    }
+    if let Some((key, _)) = spec.parameters.iter().find(|(_, v)| v.is_empty()) {
+        return Err(ScenarioError::at(file, format!("parameters.\"{key}\""), "expected a non-empty list of values"));
+    }
+    let lists: Vec<&Vec<toml::Value>> = spec.parameters.values().collect();
+    let runs = match spec.expand {
+        Expand::Zip => {
+            let n = lists[0].len();
+            if let Some((key, l)) = spec.parameters.iter().find(|(_, l)| l.len() != n) {
+                return Err(ScenarioError::at(
+                    file,
+                    format!("parameters.\"{key}\""),
+                    format!("expand = \"zip\" needs lists of equal length: {} values, the first list has {n}", l.len()),
+                ));
+            }
+            (0..n).map(|k| lists.iter().map(|l| l[k].clone()).collect()).collect()
+        }
+        _ => grid(&lists),
+    };
+    Ok((spec.parameters.keys().cloned().collect(), runs, Design::Listed))
+}
+
+/// The key a listed sweep must not have, if it has one.
+fn sampled_only_key(spec: &SweepFile) -> Option<&'static str> {
+    if !spec.distributions.is_empty() {
+        Some("distributions")
+    } else if spec.samples.is_some() {
+        Some("samples")
+    } else if spec.trajectories.is_some() {
+        Some("trajectories")
+    } else if spec.levels.is_some() {
+        Some("levels")
+    } else if spec.seed.is_some() {
+        Some("seed")
+    } else {
+        None
+    }
+}
+
+/// The runs of a sampled study, drawn from `[distributions]`.
+fn sampled_runs(file: &Path, spec: &SweepFile) -> Result<Expanded, ScenarioError> {
+    let at = |key: &str, m: String| ScenarioError::at(file, key, m);
+    if !spec.parameters.is_empty() {
+        return Err(at(
+            "parameters",
+            "a sampled study draws every key from [distributions]; give fixed values in the scenario \
+             and listed choices as kind = \"discrete\""
+                .into(),
+        ));
+    }
+    if spec.distributions.is_empty() {
+        return Err(at("distributions", "expected at least one scenario key with a distribution".into()));
+    }
+    for (key, d) in &spec.distributions {
+        d.check().map_err(|m| at(&format!("distributions.\"{key}\""), m))?;
+    }
+    let seed = spec.seed.ok_or_else(|| at("seed", "expected seed = S (an integer): the study's random stream, so it repeats".into()))?;
+    let dists: Vec<Distribution> = spec.distributions.values().cloned().collect();
+    let keys: Vec<String> = spec.distributions.keys().cloned().collect();
+    if spec.expand == Expand::Morris {
+        if let Some(key) = spec.samples.map(|_| "samples") {
+            return Err(at(key, "morris takes trajectories = R (runs: R x (keys + 1)), not samples".into()));
+        }
+        let r = spec.trajectories.ok_or_else(|| at("trajectories", "expected trajectories = R >= 2 for expand = \"morris\"".into()))?;
+        if r < 2 {
+            return Err(at("trajectories", format!("{r}: expected at least 2 trajectories (an effect's spread needs two)")));
+        }
+        let levels = spec.levels.unwrap_or(4);
+        if levels < 2 || levels % 2 != 0 {
+            return Err(at("levels", format!("{levels}: expected an even number of levels >= 2")));
+        }
+        let (runs, walks) = sampling::morris(&dists, r, levels, seed);
+        return Ok((keys, runs, Design::Morris(walks)));
+    }
+    for key in ["trajectories", "levels"] {
+        let given = if key == "trajectories" { spec.trajectories.is_some() } else { spec.levels.is_some() };
+        if given {
+            return Err(at(key, "belongs to expand = \"morris\"; monte-carlo and latin-hypercube take samples = N".into()));
+        }
+    }
+    let n = spec.samples.ok_or_else(|| at("samples", "expected samples = N >= 1 (the number of runs)".into()))?;
+    if n == 0 {
+        return Err(at("samples", "0: expected at least one sample".into()));
+    }
+    let runs = if spec.expand == Expand::MonteCarlo {
+        sampling::monte_carlo(&dists, n, seed)
+    } else {
+        sampling::latin_hypercube(&dists, n, seed)
+    };
+    Ok((keys, runs, Design::Sampled))
 }
 
 /// Every combination, the first list varying slowest.

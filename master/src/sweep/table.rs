@@ -40,6 +40,13 @@ pub struct Manifest {
     pub wall_time_s: f64,
     /// Wall time of each run in the table, s, by run number.
     pub run_wall_time_s: Vec<(usize, f64)>,
+    /// A merge of a partial folder: the shards (K of N) it did not find,
+    /// whose runs the table lacks.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub missing_shards: Vec<usize>,
+    /// The table's statistics (whole sweeps and merges, not single shards).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub statistics: Option<super::statistics::Statistics>,
 }
 
 /// A TOML value as a cell: strings bare, numbers round-trip.
@@ -114,10 +121,21 @@ pub fn write(path: &Path, keys: &[String], metrics: &[String], rows: &[Row]) -> 
     w.flush().map_err(|e| format!("{}: {e}", path.display()))
 }
 
+/// What [`merge`] joined.
+#[derive(Debug, Clone)]
+pub struct Merged {
+    /// The merged manifest (shard None), without statistics.
+    pub manifest: Manifest,
+    /// N, the shard count.
+    pub shards: usize,
+}
+
 /// Joins the shard tables of one sweep in `dir` into `dir/results.csv`:
-/// every shard of the same N present, same header, every run number from 0
-/// to the total exactly once. Returns the number of runs.
-pub fn merge(dir: &Path) -> Result<usize, String> {
+/// every shard present of the same N, same header, each present shard's
+/// run numbers exactly once. Missing shards are listed in the manifest
+/// ([`Manifest::missing_shards`]) and their runs left out, so a folder an
+/// interrupted job array left behind still gives a table of what ran.
+pub fn merge(dir: &Path) -> Result<Merged, String> {
     let mut manifests = Vec::new();
     let entries = std::fs::read_dir(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
     for e in entries.flatten() {
@@ -140,23 +158,22 @@ pub fn merge(dir: &Path) -> Result<usize, String> {
             ));
         }
     }
-    let mut present: Vec<usize> = manifests.iter().filter_map(|m| m.shard.map(|s| s.0)).collect();
-    present.sort_unstable();
-    present.dedup();
+    manifests.sort_by_key(|m| m.shard.map(|s| s.0));
+    manifests.dedup_by_key(|m| m.shard.map(|s| s.0));
+    let present: Vec<usize> = manifests.iter().filter_map(|m| m.shard.map(|s| s.0)).collect();
     let missing: Vec<usize> = (1..=n).filter(|k| !present.contains(k)).collect();
-    if !missing.is_empty() {
-        return Err(format!("{}: shard(s) {missing:?} of {n} are missing", dir.display()));
-    }
     let mut header: Option<csv::StringRecord> = None;
     let mut rows: Vec<(usize, csv::StringRecord)> = Vec::new();
-    for k in 1..=n {
+    for &k in &present {
         let path = dir.join(table_name(Some((k, n))));
         let err = |e: csv::Error| format!("{}: {e}", path.display());
         let mut r = csv::Reader::from_path(&path).map_err(err)?;
         let h = r.headers().map_err(err)?.clone();
         match &header {
             None => header = Some(h),
-            Some(h0) if *h0 != h => return Err(format!("{}: its columns differ from shard 1's", path.display())),
+            Some(h0) if *h0 != h => {
+                return Err(format!("{}: its columns differ from shard {}'s", path.display(), present[0]));
+            }
             Some(_) => {}
         }
         for rec in r.records() {
@@ -170,11 +187,11 @@ pub fn merge(dir: &Path) -> Result<usize, String> {
     }
     rows.sort_by_key(|(i, _)| *i);
     let indices: Vec<usize> = rows.iter().map(|(i, _)| *i).collect();
-    if indices != (0..first.total_runs).collect::<Vec<_>>() {
+    let expected: Vec<usize> = (0..first.total_runs).filter(|i| present.contains(&(i % n + 1))).collect();
+    if indices != expected {
         return Err(format!(
-            "{}: the shards hold runs {indices:?}, expected each of 0..{} once",
-            dir.display(),
-            first.total_runs
+            "{}: the shards {present:?} of {n} hold runs {indices:?}, expected each of {expected:?} once",
+            dir.display()
         ));
     }
     let out = dir.join(table_name(None));
@@ -185,5 +202,21 @@ pub fn merge(dir: &Path) -> Result<usize, String> {
         w.write_record(rec).map_err(err)?;
     }
     w.flush().map_err(|e| format!("{}: {e}", out.display()))?;
-    Ok(rows.len())
+    let mut run_wall_time_s: Vec<(usize, f64)> = manifests.iter().flat_map(|m| m.run_wall_time_s.clone()).collect();
+    run_wall_time_s.sort_by_key(|r| r.0);
+    let manifest = Manifest {
+        sweep: first.sweep.clone(),
+        scenario: first.scenario.clone(),
+        total_runs: first.total_runs,
+        shard: None,
+        runs_in_table: rows.len(),
+        failed: manifests.iter().map(|m| m.failed).sum(),
+        jobs: manifests.iter().map(|m| m.jobs).sum(),
+        // The shards ran side by side: the sweep took its longest.
+        wall_time_s: manifests.iter().map(|m| m.wall_time_s).fold(0.0, f64::max),
+        run_wall_time_s,
+        missing_shards: missing,
+        statistics: None,
+    };
+    Ok(Merged { manifest, shards: n })
 }

@@ -11,6 +11,7 @@ mod export;
 mod plot;
 mod report;
 mod run;
+mod statistics;
 mod sweep;
 
 use clap::{Parser, Subcommand};
@@ -93,7 +94,8 @@ enum Command {
         /// Output folder (default: out/<sweep name>).
         #[arg(long)]
         out: Option<PathBuf>,
-        /// Runs in parallel (default: one per core).
+        /// Runs in parallel (default: one per core); with --slurm, in each
+        /// array task, which gets as many CPUs (default 1).
         #[arg(long, default_value_t = 0)]
         jobs: usize,
         /// Run only shard K of N (runs whose number is K-1 modulo N).
@@ -102,6 +104,8 @@ enum Command {
         /// Every unit of every run in a process of its own (see `run --isolate`).
         #[arg(long)]
         isolate: bool,
+        #[command(flatten)]
+        slurm: sweep::SlurmFlags,
     },
     /// One run of a sweep, as `tailhook sweep` starts each in a process of
     /// its own (not meant to be typed).
@@ -221,7 +225,10 @@ fn main() -> ExitCode {
         }
         Command::Report { dir } => report::main(&dir, cli.quiet),
         Command::Sweep { action: Some(SweepAction::Merge { dir }), .. } => sweep::merge(&dir, cli.quiet),
-        Command::Sweep { action: None, file: Some(file), out, jobs, shard, isolate } => {
+        Command::Sweep { action: None, file: Some(file), out, jobs, isolate, slurm, .. } if slurm.slurm => {
+            sweep::slurm_main(&file, out, jobs, isolate, &slurm, cli.quiet)
+        }
+        Command::Sweep { action: None, file: Some(file), out, jobs, shard, isolate, .. } => {
             sweep::main(&file, out, jobs, shard.as_deref(), isolate, cli.quiet, verbosity)
         }
         Command::SweepRun { file, index, out, isolate } => sweep::run_one(&file, index, out, isolate, verbosity),
