@@ -17,7 +17,6 @@ pub mod limits;
 pub mod metrics;
 pub mod observe;
 pub mod plot;
-pub mod study_plots;
 pub mod plugins;
 pub mod published;
 pub mod record;
@@ -26,6 +25,7 @@ pub mod report;
 pub mod run;
 pub mod scenario;
 pub mod ssp;
+pub mod study_plots;
 pub mod sweep;
 pub mod system;
 

@@ -164,7 +164,8 @@ pub fn verdict(
     not_safe: &[(f64, f64)],
 ) -> Result<(), String> {
     register_font();
-    let all: Vec<(f64, f64)> = safe.iter().chain(not_safe).copied().filter(|(x, y)| x.is_finite() && y.is_finite()).collect();
+    let all: Vec<(f64, f64)> =
+        safe.iter().chain(not_safe).copied().filter(|(x, y)| x.is_finite() && y.is_finite()).collect();
     if all.is_empty() {
         return Err("no runs with a verdict to plot".into());
     }

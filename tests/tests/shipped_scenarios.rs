@@ -1,7 +1,9 @@
 //! Every scenario shipped under scenarios/ loads, wires, sets its parameters
 //! and initializes (`tailhook check`), so a renamed parameter or port in a
-//! unit cannot leave a broken scenario behind. Sweep files (`sweep_*.toml`)
-//! are checked run by run, with each run's values applied. The tire
+//! unit cannot leave a broken scenario behind. Sweep files (those with a
+//! top-level `scenario` key) are checked run by run, with each run's values
+//! applied; a sampled study by the runs holding each key's smallest and
+//! largest value. The tire
 //! template's parameter sets (scenarios/tires/) are not scenarios: each is
 //! checked through the scenarios that name it.
 
@@ -21,6 +23,30 @@ fn scenario_files(dir: &std::path::Path, out: &mut Vec<std::path::PathBuf>) {
     }
 }
 
+/// A sweep file names its scenario at the top level; a scenario names none.
+fn is_sweep(file: &std::path::Path) -> bool {
+    let text = std::fs::read_to_string(file).unwrap();
+    toml::from_str::<toml::Table>(&text).unwrap_or_else(|e| panic!("{}: {e}", file.display())).contains_key("scenario")
+}
+
+/// The runs to check: all of a listed sweep; of a sampled one (hundreds of
+/// runs), those at each key's extremes, where a value a unit refuses lies.
+fn runs_to_check(sweep: &tailhook_master::sweep::Sweep) -> Vec<&tailhook_master::sweep::RunSpec> {
+    if sweep.design == tailhook_master::sweep::Design::Listed {
+        return sweep.runs.iter().collect();
+    }
+    let mut picked: Vec<usize> = vec![0];
+    for j in 0..sweep.keys.len() {
+        let value = |i: usize| sweep.runs[i].values[j].as_float().unwrap_or(0.0);
+        let by = |a: &usize, b: &usize| value(*a).total_cmp(&value(*b));
+        picked.extend((0..sweep.runs.len()).min_by(by));
+        picked.extend((0..sweep.runs.len()).max_by(by));
+    }
+    picked.sort_unstable();
+    picked.dedup();
+    picked.into_iter().map(|i| &sweep.runs[i]).collect()
+}
+
 #[test]
 #[ignore = "slow (66 s): the full suite runs it, cargo test --release --workspace -- --include-ignored"]
 fn every_shipped_scenario_checks() {
@@ -30,9 +56,9 @@ fn every_shipped_scenario_checks() {
     files.sort();
     assert!(files.len() >= 7, "{files:?}");
     for f in &files {
-        if f.file_name().is_some_and(|n| n.to_string_lossy().starts_with("sweep_")) {
+        if is_sweep(f) {
             let sweep = tailhook_master::sweep::Sweep::load(f).unwrap_or_else(|e| panic!("{e}"));
-            for r in &sweep.runs {
+            for r in runs_to_check(&sweep) {
                 let s = tailhook_master::scenario::load_with(&sweep.scenario, &sweep.edits(r))
                     .unwrap_or_else(|e| panic!("{}: run {}: {e}", f.display(), r.index));
                 tailhook_master::check(&s, &[]).unwrap_or_else(|e| panic!("{}: run {}: {e}", f.display(), r.index));
@@ -63,7 +89,7 @@ fn every_axis_of_every_shipped_plot_has_a_unit() {
     let mut axes = 0;
     for f in &files {
         let name = f.file_name().unwrap().to_string_lossy().into_owned();
-        if name.starts_with("sweep_") {
+        if is_sweep(f) {
             let sweep = tailhook_master::sweep::Sweep::load(f).unwrap_or_else(|e| panic!("{e}"));
             for p in &sweep.plots {
                 let y = match (&p.y_label, p.y.as_slice()) {

@@ -79,10 +79,13 @@ fn ensure_slurm() -> bool {
     false
 }
 
-/// A TCP port nothing listens on now (the OS picks it), for a daemon to
-/// bind a moment later; a non-default one, so a system Slurm keeps its own.
-fn free_port() -> u16 {
-    std::net::TcpListener::bind("0.0.0.0:0").and_then(|l| l.local_addr()).expect("an ephemeral TCP port").port()
+/// Two TCP ports nothing listens on now (the OS picks them, both bound at
+/// once so they differ), for the daemons to bind a moment later; not
+/// Slurm's defaults, so a system Slurm keeps its own.
+fn free_ports() -> (u16, u16) {
+    let bind = || std::net::TcpListener::bind("0.0.0.0:0").expect("an ephemeral TCP port");
+    let (a, b) = (bind(), bind());
+    (a.local_addr().unwrap().port(), b.local_addr().unwrap().port())
 }
 
 /// This user's name, for SlurmUser and SlurmdUser.
@@ -140,6 +143,7 @@ impl Cluster {
         let host = host.trim().split('.').next().unwrap().to_string();
         let cpus = std::thread::available_parallelism().map_or(1, |n| n.get());
         let user = user_name();
+        let (ctld_port, slurmd_port) = free_ports();
         let d = dir.display();
         let conf = format!(
             "ClusterName=tailhooktest\n\
@@ -168,8 +172,6 @@ impl Cluster {
              AccountingStorageType=accounting_storage/none\n\
              NodeName={host} NodeAddr=127.0.0.1 CPUs={cpus} State=UNKNOWN\n\
              PartitionName=debug Nodes={host} Default=YES MaxTime=INFINITE State=UP\n",
-            ctld_port = free_port(),
-            slurmd_port = free_port(),
             socket = socket.display(),
         );
         std::fs::write(&cluster.conf, conf).unwrap();
@@ -288,18 +290,23 @@ impl Drop for Cluster {
     }
 }
 
-/// Six runs of the two-mass oscillator over the coupling stiffness, 0.5 s
-/// each.
+/// Six Monte Carlo runs of the two-mass oscillator, 0.5 s each: the
+/// coupling stiffness and the initial velocity drawn (the study the odds
+/// issue runs on a cluster), so the array's shards must draw what the
+/// local run draws.
 fn write_sweep(dir: &Path) -> PathBuf {
     let scenario = workspace_root().join("scenarios/verification/two_mass_oscillator.toml");
     let text = format!(
         r#"scenario = "{}"
-description = "coupling stiffness, as a Slurm job array"
-expand = "grid"
+description = "coupling stiffness and initial velocity, as a Slurm job array"
+expand = "monte-carlo"
+samples = 6
+seed = 22
 
-[parameters]
-"units.right.parameters.kc" = [50.0, 100.0, 150.0, 200.0, 250.0, 300.0]
-"master.stop_time" = [0.5]
+[distributions]
+"units.right.parameters.kc" = {{ kind = "uniform", min = 50.0, max = 300.0 }}
+"units.left.parameters.v1_0" = {{ kind = "normal", mean = 100.0, sd = 10.0 }}
+"master.stop_time" = {{ kind = "discrete", values = [0.5] }}
 "#,
         scenario.display()
     );
@@ -330,7 +337,7 @@ fn table(dir: &Path) -> String {
 /// id and a later `tailhook sweep merge` gives the same table; Ctrl-C while
 /// waiting cancels the array (exit 130, the queue empty).
 #[test]
-#[ignore = "slow (40 s, and apt-get install slurm-wlm munge where missing): the full suite runs it, cargo test --release --workspace -- --include-ignored"]
+#[ignore = "slow (13 s, and apt-get install slurm-wlm munge where missing): the full suite runs it, cargo test --release --workspace -- --include-ignored"]
 fn a_slurm_job_array_gives_the_local_table() {
     if !ensure_slurm() {
         return;

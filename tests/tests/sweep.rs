@@ -74,7 +74,8 @@ fn shards_merged_equal_the_unsharded_sweep() {
     assert!(sharded.join("runs/run-0005/summary.json").is_file());
 }
 
-/// A merge with a shard missing names it; a sweep key the scenario refuses
+/// A merge with shards missing merges the one present and names the missing
+/// ones (exit 1: the table is not whole); a sweep key the scenario refuses
 /// is a row with status `error` naming the key (and the exit status 1); a
 /// sweep file with an unknown key, or a label of a column it does not
 /// have, is refused (exit 2) naming the file and the key.
@@ -85,10 +86,13 @@ fn bad_sweeps_and_merges_are_refused_by_name() {
     let out = d.path().join("part");
     let o = sweep(&[file.to_str().unwrap(), "--out", out.to_str().unwrap(), "--shard", "2/3"]);
     assert!(o.status.success());
-    let o = sweep(&["merge", out.to_str().unwrap()]);
+    let o = Command::new(tailhook_binary()).args(["sweep", "merge", out.to_str().unwrap()]).output().unwrap();
     let e = String::from_utf8_lossy(&o.stderr);
-    assert_eq!(o.status.code(), Some(2));
-    assert!(e.contains("shard(s) [1, 3] of 3 are missing"), "{e}");
+    assert_eq!(o.status.code(), Some(1), "{e}");
+    assert!(e.contains("shards [1, 3] of 3 are missing"), "{e}");
+    let merged = std::fs::read_to_string(out.join("results.csv")).unwrap();
+    let runs: Vec<&str> = merged.lines().skip(1).map(|l| l.split(',').next().unwrap()).collect();
+    assert_eq!(runs, ["1", "4"], "shard 2 of 3 holds runs 1 and 4");
 
     let scenario = workspace_root().join("scenarios/verification/two_mass_oscillator.toml");
     let bad_value = d.path().join("bad_value.toml");

@@ -205,7 +205,11 @@ fn sampled_runs_do_not_depend_on_shards_or_threads() {
     let file = study(d.path(), "lhs", &text);
     let cli = |args: &[&str]| {
         let o = Command::new(tailhook_binary()).arg("-q").arg("sweep").args(args).output().unwrap();
-        (o.status.code(), String::from_utf8_lossy(&o.stdout).to_string(), String::from_utf8_lossy(&o.stderr).to_string())
+        (
+            o.status.code(),
+            String::from_utf8_lossy(&o.stdout).to_string(),
+            String::from_utf8_lossy(&o.stderr).to_string(),
+        )
     };
     let f = file.to_str().unwrap();
     let whole = d.path().join("whole");
@@ -221,7 +225,9 @@ fn sampled_runs_do_not_depend_on_shards_or_threads() {
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let read = |p: &Path| std::fs::read_to_string(p).unwrap();
     assert_eq!(read(&whole.join("results.csv")), read(&sharded.join("results.csv")));
-    let stats = |p: &Path| -> serde_json::Value { serde_json::from_str::<serde_json::Value>(&read(&p.join("sweep.json"))).unwrap()["statistics"].clone() };
+    let stats = |p: &Path| -> serde_json::Value {
+        serde_json::from_str::<serde_json::Value>(&read(&p.join("sweep.json"))).unwrap()["statistics"].clone()
+    };
     assert_eq!(stats(&whole), stats(&sharded));
     assert!(whole.join("plots/histogram_amplitude_m.png").is_file());
     assert!(whole.join("plots/tornado_safe.png").is_file());

@@ -136,7 +136,8 @@ fn write_manifest(path: &Path, manifest: &Manifest) -> Result<(), String> {
 /// writes `dir/sweep.json`. Returns it and the shard count.
 pub fn merge(dir: &Path) -> Result<(Manifest, usize), String> {
     let table::Merged { manifest: mut merged, shards } = table::merge(dir)?;
-    let sweep = Sweep::load(&merged.sweep).map_err(|e| format!("{e} (the sweep file of the shards in {})", dir.display()))?;
+    let sweep =
+        Sweep::load(&merged.sweep).map_err(|e| format!("{e} (the sweep file of the shards in {})", dir.display()))?;
     merged.statistics = Some(statistics::compute(&sweep, &dir.join(table_name(None)))?);
     write_manifest(&dir.join(manifest_name(None)), &merged)?;
     Ok((merged, shards))

@@ -8,10 +8,10 @@
 use super::spec::{Design, PlotKind};
 use super::table::{Manifest, manifest_name, table_name};
 use super::{Sweep, statistics::Statistics};
-use crate::study_plots;
 use crate::figures::render_overlays;
 use crate::plot::{Series, lines};
 use crate::scenario::load;
+use crate::study_plots;
 use std::path::{Path, PathBuf};
 
 /// Draws the sweep's figures from `dir` (the sweep's output folder, merged
@@ -139,7 +139,8 @@ fn verdict_plot(
             _ => {}
         }
     }
-    let title = p.title.clone().unwrap_or_else(|| format!("Verdict of each run: {} against {}", l.axis(&p.y[0]), l.axis(&p.x)));
+    let title =
+        p.title.clone().unwrap_or_else(|| format!("Verdict of each run: {} against {}", l.axis(&p.y[0]), l.axis(&p.x)));
     study_plots::verdict(path, &title, &l.axis(&p.x), &p.y_label.clone().unwrap_or_else(|| l.axis(&p.y[0])), &ok, &not)
         .map_err(|e| format!("sweep plot \"{}\": {e}", p.name))
 }
@@ -167,7 +168,8 @@ fn study_figures(
     if sweep.design == Design::Sampled {
         for metric in &limited {
             let Some(c) = header.iter().position(|h| h == *metric) else { continue };
-            let values: Vec<f64> = rows.iter().filter_map(|r| cell_number(&r[c])).map(|v| l.scaled(metric, v)).collect();
+            let values: Vec<f64> =
+                rows.iter().filter_map(|r| cell_number(&r[c])).map(|v| l.scaled(metric, v)).collect();
             if values.is_empty() {
                 continue;
             }
@@ -176,9 +178,10 @@ fn study_figures(
                 .filter(|x| x.metric == *metric)
                 .flat_map(|x| {
                     let why = x.why.as_deref().map(|w| format!(": {w}")).unwrap_or_default();
-                    x.max.map(|m| (l.scaled(metric, m), format!("max{why}"))).into_iter().chain(
-                        x.min.map(|m| (l.scaled(metric, m), format!("min{why}"))),
-                    )
+                    x.max
+                        .map(|m| (l.scaled(metric, m), format!("max{why}")))
+                        .into_iter()
+                        .chain(x.min.map(|m| (l.scaled(metric, m), format!("min{why}"))))
                 })
                 .collect();
             let path = out.join(format!("histogram_{metric}.png"));
@@ -194,11 +197,18 @@ fn study_figures(
     for metric in targets {
         let path = out.join(format!("tornado_{metric}.png"));
         if let Some(effects) = stats.morris.get(metric) {
-            let items: Vec<(String, f64)> = effects.iter().map(|(k, e)| (l.axis(k), l.scaled(metric, e.mu_star))).collect();
+            let items: Vec<(String, f64)> =
+                effects.iter().map(|(k, e)| (l.axis(k), l.scaled(metric, e.mu_star))).collect();
             let sigma: Vec<f64> = effects.values().map(|e| l.scaled(metric, e.sigma)).collect();
             let title = format!("Morris screening: effect of each input on {} (bar mu*, line sigma)", l.axis(metric));
-            study_plots::tornado(&path, &title, "mean |elementary effect| over the input's quantile range", &items, Some(&sigma))
-                .map_err(|e| format!("tornado of {metric}: {e}"))?;
+            study_plots::tornado(
+                &path,
+                &title,
+                "mean |elementary effect| over the input's quantile range",
+                &items,
+                Some(&sigma),
+            )
+            .map_err(|e| format!("tornado of {metric}: {e}"))?;
             written.push(path);
         } else if let Some(rho) = stats.rank_correlation.get(metric) {
             let items: Vec<(String, f64)> = rho.iter().map(|(k, r)| (l.axis(k), *r)).collect();
@@ -268,8 +278,7 @@ mod tests {
         let s = sweep(l);
         let (header, rows) =
             table("roll,height,descent_m\n0.0,0.035,0.10\n0.069813,0.035,0.12\n0.0,0.06,0.11\n0.069813,0.06,0.13\n");
-        let p =
-            SweepPlot {
+        let p = SweepPlot {
             name: "d".into(),
             title: None,
             x: "height".into(),

@@ -220,9 +220,8 @@ pub fn morris(
         for i in (1..k).rev() {
             order.swap(i, below(&mut rng, i + 1));
         }
-        let point = |at: &[usize]| -> Vec<toml::Value> {
-            dists.iter().zip(at).map(|(d, &j)| d.quantile(level_u(j))).collect()
-        };
+        let point =
+            |at: &[usize]| -> Vec<toml::Value> { dists.iter().zip(at).map(|(d, &j)| d.quantile(level_u(j))).collect() };
         let first_run = runs.len();
         runs.push(point(&at));
         let mut steps = Vec::with_capacity(k);

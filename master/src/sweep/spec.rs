@@ -181,11 +181,8 @@ impl Sweep {
             let key = e.path().to_string();
             ScenarioError::at(file, if key == "." { String::new() } else { key }, e.into_inner().message().trim())
         })?;
-        let (keys, runs, design) = if spec.expand.sampled() {
-            sampled_runs(file, &spec)?
-        } else {
-            listed_runs(file, &spec)?
-        };
+        let (keys, runs, design) =
+            if spec.expand.sampled() { sampled_runs(file, &spec)? } else { listed_runs(file, &spec)? };
         let mut paths = Vec::new();
         for key in &keys {
             let table = if spec.expand.sampled() { "distributions" } else { "parameters" };
@@ -259,7 +256,9 @@ fn listed_runs(file: &Path, spec: &SweepFile) -> Result<Expanded, ScenarioError>
         return Err(ScenarioError::at(
             file,
             key,
-            format!("belongs to a sampled study (expand = \"monte-carlo\", \"latin-hypercube\" or \"morris\"), not expand = \"{expand}\""),
+            format!(
+                "belongs to a sampled study (expand = \"monte-carlo\", \"latin-hypercube\" or \"morris\"), not expand = \"{expand}\""
+            ),
         ));
     }
     if spec.parameters.is_empty() {
@@ -320,16 +319,23 @@ fn sampled_runs(file: &Path, spec: &SweepFile) -> Result<Expanded, ScenarioError
     for (key, d) in &spec.distributions {
         d.check().map_err(|m| at(&format!("distributions.\"{key}\""), m))?;
     }
-    let seed = spec.seed.ok_or_else(|| at("seed", "expected seed = S (an integer): the study's random stream, so it repeats".into()))?;
+    let seed = spec
+        .seed
+        .ok_or_else(|| at("seed", "expected seed = S (an integer): the study's random stream, so it repeats".into()))?;
     let dists: Vec<Distribution> = spec.distributions.values().cloned().collect();
     let keys: Vec<String> = spec.distributions.keys().cloned().collect();
     if spec.expand == Expand::Morris {
         if let Some(key) = spec.samples.map(|_| "samples") {
             return Err(at(key, "morris takes trajectories = R (runs: R x (keys + 1)), not samples".into()));
         }
-        let r = spec.trajectories.ok_or_else(|| at("trajectories", "expected trajectories = R >= 2 for expand = \"morris\"".into()))?;
+        let r = spec
+            .trajectories
+            .ok_or_else(|| at("trajectories", "expected trajectories = R >= 2 for expand = \"morris\"".into()))?;
         if r < 2 {
-            return Err(at("trajectories", format!("{r}: expected at least 2 trajectories (an effect's spread needs two)")));
+            return Err(at(
+                "trajectories",
+                format!("{r}: expected at least 2 trajectories (an effect's spread needs two)"),
+            ));
         }
         let levels = spec.levels.unwrap_or(4);
         if levels < 2 || levels % 2 != 0 {
@@ -341,7 +347,10 @@ fn sampled_runs(file: &Path, spec: &SweepFile) -> Result<Expanded, ScenarioError
     for key in ["trajectories", "levels"] {
         let given = if key == "trajectories" { spec.trajectories.is_some() } else { spec.levels.is_some() };
         if given {
-            return Err(at(key, "belongs to expand = \"morris\"; monte-carlo and latin-hypercube take samples = N".into()));
+            return Err(at(
+                key,
+                "belongs to expand = \"morris\"; monte-carlo and latin-hypercube take samples = N".into(),
+            ));
         }
     }
     let n = spec.samples.ok_or_else(|| at("samples", "expected samples = N >= 1 (the number of runs)".into()))?;
@@ -405,6 +414,58 @@ mod tests {
         assert_eq!(g[0], vec![a[0].clone(), b[0].clone()]);
         assert_eq!(g[2], vec![a[0].clone(), b[2].clone()]);
         assert_eq!(g[3], vec![a[1].clone(), b[0].clone()]);
+    }
+
+    /// A sampled study's file, loaded; Err is the message.
+    fn sampled(body: &str) -> Result<Sweep, String> {
+        let d = tempfile::tempdir().unwrap();
+        let file = d.path().join("study.toml");
+        std::fs::write(&file, format!("scenario = \"s.toml\"\n{body}")).unwrap();
+        Sweep::load(&file).map_err(|e| e.to_string())
+    }
+
+    /// Each bad sampled study is refused naming its key and what was expected.
+    #[test]
+    fn bad_sampled_studies_name_the_key() {
+        let dist = "[distributions]\n\"units.a.parameters.x\" = { kind = \"uniform\", min = 0.0, max = 1.0 }\n";
+        let cases = [
+            (format!("expand = \"monte-carlo\"\nsamples = 4\n{dist}"), "seed", "expected seed = S"),
+            (format!("expand = \"monte-carlo\"\nseed = 1\n{dist}"), "samples", "expected samples = N"),
+            (format!("expand = \"morris\"\nseed = 1\ntrajectories = 4\nlevels = 3\n{dist}"), "levels", "even"),
+            (format!("expand = \"morris\"\nseed = 1\nsamples = 4\n{dist}"), "samples", "trajectories"),
+            (format!("expand = \"grid\"\nseed = 1\n{dist}"), "distributions", "sampled study"),
+            (
+                "expand = \"latin-hypercube\"\nsamples = 4\nseed = 1\n[distributions]\n\"k\" = { kind = \"normal\", mean = 1.0, sd = 0.0 }\n"
+                    .into(),
+                "distributions.\"k\"",
+                "sd > 0",
+            ),
+            (
+                "expand = \"monte-carlo\"\nsamples = 4\nseed = 1\n[distributions]\n\"k\" = { kind = \"beta\", a = 1.0 }\n"
+                    .into(),
+                "distributions.k",
+                "unknown variant",
+            ),
+            (
+                format!("expand = \"monte-carlo\"\nsamples = 4\nseed = 1\n[parameters]\n\"units.a.parameters.y\" = [1.0]\n{dist}"),
+                "parameters",
+                "discrete",
+            ),
+            (
+                format!(
+                    "expand = \"monte-carlo\"\nsamples = 4\nseed = 1\n{dist}[[plots]]\nname = \"v\"\nkind = \"verdict\"\nx = \"units.a.parameters.x\"\ny = [\"runout_m\"]\n"
+                ),
+                "plots[0].y",
+                "two swept keys",
+            ),
+        ];
+        for (body, key, expected) in cases {
+            let e = sampled(&body).expect_err(&body);
+            assert!(e.contains("study.toml") && e.contains(key) && e.contains(expected), "{body}\n-> {e}");
+        }
+        let ok = sampled(&format!("expand = \"morris\"\nseed = 1\ntrajectories = 3\n{dist}")).unwrap();
+        assert_eq!(ok.runs.len(), 3 * 2);
+        assert!(matches!(ok.design, Design::Morris(ref w) if w.len() == 3));
     }
 
     #[test]

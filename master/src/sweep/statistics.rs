@@ -163,8 +163,10 @@ pub fn compute(sweep: &Sweep, path: &Path) -> Result<Statistics, String> {
             }
         }
         counts.sort_by(|_, a, _, b| b.cmp(a));
-        s.violations =
-            counts.into_iter().map(|(limit, k)| Violation { limit, odds: Proportion::wilson(k, judged.len()) }).collect();
+        s.violations = counts
+            .into_iter()
+            .map(|(limit, k)| Violation { limit, odds: Proportion::wilson(k, judged.len()) })
+            .collect();
     }
     let metric_columns: Vec<usize> =
         (t.first_metric..t.header.len()).filter(|&c| t.header[c] != "violated" && t.header[c] != "safe").collect();
@@ -174,7 +176,8 @@ pub fn compute(sweep: &Sweep, path: &Path) -> Result<Statistics, String> {
             s.metrics.insert(t.header[c].clone(), spread);
         }
     }
-    let mut effect_columns: Vec<usize> = metric_columns.into_iter().filter(|c| s.metrics.contains_key(&t.header[*c])).collect();
+    let mut effect_columns: Vec<usize> =
+        metric_columns.into_iter().filter(|c| s.metrics.contains_key(&t.header[*c])).collect();
     effect_columns.extend(t.column("safe"));
     match &sweep.design {
         Design::Morris(walks) => s.morris = morris_effects(sweep, &t, walks, &effect_columns, status),
@@ -252,8 +255,11 @@ fn morris_effects(
                 let n = e.len() as f64;
                 let mu = e.iter().sum::<f64>() / n;
                 let mu_star = e.iter().map(|x| x.abs()).sum::<f64>() / n;
-                let sigma =
-                    if e.len() > 1 { (e.iter().map(|x| (x - mu).powi(2)).sum::<f64>() / (n - 1.0)).sqrt() } else { 0.0 };
+                let sigma = if e.len() > 1 {
+                    (e.iter().map(|x| (x - mu).powi(2)).sum::<f64>() / (n - 1.0)).sqrt()
+                } else {
+                    0.0
+                };
                 (k.clone(), Effect { effects: e.len(), mu, mu_star, sigma })
             })
             .collect();

@@ -30,7 +30,10 @@ pub fn print(s: &Statistics) {
     }
     if !s.metrics.is_empty() {
         let width = s.metrics.keys().map(String::len).max().unwrap_or(0);
-        println!("{:width$}  {:>11} {:>11} {:>11} {:>11} {:>11}  runs", "metric", "min", "5 %", "median", "95 %", "max");
+        println!(
+            "{:width$}  {:>11} {:>11} {:>11} {:>11} {:>11}  runs",
+            "metric", "min", "5 %", "median", "95 %", "max"
+        );
         for (name, m) in &s.metrics {
             let f = |x: f64| significant(x, 4);
             println!(
