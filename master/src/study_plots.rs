@@ -4,6 +4,7 @@
 
 use crate::plot::{FONT, HEIGHT, PLOT_WIDTH, register_font, tick};
 use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
 use std::path::Path;
 
 fn e(x: &dyn std::fmt::Display) -> String {
@@ -46,7 +47,12 @@ pub fn histogram(
     for x in &finite {
         counts[(((x - lo) / width) as usize).min(bins - 1)] += 1;
     }
-    let top = *counts.iter().max().unwrap_or(&1) as f64 * 1.15;
+    // Headroom above the tallest bar for the legend, which goes on the side
+    // away from the bulk of the runs.
+    let top = *counts.iter().max().unwrap_or(&1) as f64 * 1.4;
+    let below_middle = finite.iter().filter(|x| **x < 0.5 * (lo + hi)).count();
+    let legend_at =
+        if 2 * below_middle >= finite.len() { SeriesLabelPosition::UpperRight } else { SeriesLabelPosition::UpperLeft };
     let image = BitMapBackend::new(path, (PLOT_WIDTH, HEIGHT)).into_drawing_area();
     image.fill(&WHITE).map_err(|x| e(&x))?;
     let pad = 0.03 * (hi - lo);
@@ -83,6 +89,7 @@ pub fn histogram(
     if !marks.is_empty() {
         chart
             .configure_series_labels()
+            .position(legend_at)
             .label_font((FONT, 16))
             .background_style(WHITE.mix(0.9))
             .border_style(BLACK)
@@ -123,22 +130,22 @@ pub fn tornado(
         .y_label_area_size(name_area)
         .build_cartesian_2d(lo..big, 0.0..n as f64)
         .map_err(|x| e(&x))?;
-    let names: Vec<String> = order.iter().map(|&i| items[i].0.clone()).collect();
     chart
         .configure_mesh()
         .disable_y_mesh()
+        .y_labels(0)
         .x_desc(x_label)
         .label_style((FONT, 16))
-        .y_labels(n)
-        .y_label_formatter(&|y| {
-            let row = (n as f64 - y - 0.5).round();
-            if (y.fract() - 0.5).abs() < 1e-6 && row >= 0.0 { names[row as usize].clone() } else { String::new() }
-        })
         .x_label_formatter(&|x| tick(*x, big))
         .draw()
         .map_err(|x| e(&x))?;
+    // The names are drawn beside their bars, not as axis ticks: the mesh
+    // places its ticks where it likes, not at the bars' centres.
+    let name_style = TextStyle::from((FONT, 16).into_font()).pos(Pos::new(HPos::Right, VPos::Center));
     for (row, &i) in order.iter().enumerate() {
         let y = (n - 1 - row) as f64;
+        let (px, py) = chart.backend_coord(&(lo, y + 0.5));
+        image.draw(&Text::new(items[i].0.clone(), (px - 10, py), name_style.clone())).map_err(|x| e(&x))?;
         let v = items[i].1;
         let colour = if v < 0.0 { UNSAFE } else { RGBColor(49, 130, 189) };
         chart
@@ -214,4 +221,54 @@ pub fn verdict(
         .draw()
         .map_err(|x| e(&x))?;
     image.present().map_err(|x| e(&x))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Bands of image rows holding at least one pixel for which `hit` is
+    /// true, in columns `cols`: their centres, top to bottom.
+    fn row_bands(img: &image::RgbImage, cols: std::ops::Range<u32>, hit: impl Fn(&image::Rgb<u8>) -> bool) -> Vec<f64> {
+        let rows: Vec<bool> = (0..img.height()).map(|y| cols.clone().any(|x| hit(img.get_pixel(x, y)))).collect();
+        let mut bands = Vec::new();
+        let mut start = None;
+        for (y, &on) in rows.iter().chain(std::iter::once(&false)).enumerate() {
+            match (on, start) {
+                (true, None) => start = Some(y),
+                (false, Some(s)) => {
+                    bands.push(0.5 * (s + y - 1) as f64);
+                    start = None;
+                }
+                _ => {}
+            }
+        }
+        bands
+    }
+
+    /// Regression: the tornado's input names were axis tick labels, which
+    /// the mesh put where it liked, so no name was drawn at all (the
+    /// shipped study's charts had bars and no names). Each bar must have
+    /// text beside it in the name column, centred on it within 4 px (half
+    /// the 16 px font's x-height).
+    #[test]
+    fn tornado_names_every_bar() {
+        let d = tempfile::tempdir().unwrap();
+        let path = d.path().join("t.png");
+        let items = [("alpha".to_string(), 0.5), ("beta".to_string(), -0.3), ("gamma".to_string(), 0.1)];
+        tornado(&path, "t", "x", &items, None).unwrap();
+        let img = image::open(&path).unwrap().to_rgb8();
+        let is_bar = |p: &image::Rgb<u8>| p.0 == [49, 130, 189] || p.0 == [215, 25, 28];
+        let bars = row_bands(&img, 0..img.width(), is_bar);
+        assert_eq!(bars.len(), 3, "bars at rows {bars:?}");
+        // The name column: left of the plot (margin 20 + the 120 px name
+        // area for short names), above the x axis's labels.
+        let dark = |p: &image::Rgb<u8>| p.0.iter().map(|&c| u32::from(c)).sum::<u32>() < 3 * 128;
+        let names: Vec<f64> =
+            row_bands(&img, 0..130, dark).into_iter().filter(|y| *y < f64::from(img.height()) - 75.0).collect();
+        assert_eq!(names.len(), 3, "text at rows {names:?}, bars at {bars:?}");
+        for (n, b) in names.iter().zip(&bars) {
+            assert!((n - b).abs() <= 4.0, "name at row {n}, its bar at {b}");
+        }
+    }
 }

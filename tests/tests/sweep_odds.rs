@@ -23,6 +23,11 @@ const V_MAX: f64 = 100.0;
 /// v <= LIMIT_M ω, and with v ~ U(0, V_MAX), P(safe) = LIMIT_M ω / V_MAX
 /// = 0.25.
 fn free_mass_scenario(dir: &Path) -> PathBuf {
+    free_mass_scenario_with(dir, "")
+}
+
+/// [`free_mass_scenario`] with `extra` appended (more metrics and limits).
+fn free_mass_scenario_with(dir: &Path, extra: &str) -> PathBuf {
     let text = format!(
         r#"description = "a free mass on a spring, x1 = v / omega sin(omega t)"
 [master]
@@ -45,7 +50,7 @@ signal = "left.x1"
 metric = "amplitude_m"
 max = {LIMIT_M}
 why = "the test's amplitude bound: safe when v <= 25 m/s"
-"#
+{extra}"#
     );
     let file = dir.join("free_mass.toml");
     std::fs::write(&file, text).unwrap();
@@ -244,4 +249,36 @@ fn sampled_runs_do_not_depend_on_shards_or_threads() {
     let merged: serde_json::Value = serde_json::from_str(&read(&sharded.join("sweep.json"))).unwrap();
     assert_eq!(merged["missing_shards"], serde_json::json!([2]));
     assert_eq!(merged["statistics"]["runs"], 7);
+}
+
+/// Regression: a limit that no run violated was left out of the statistics
+/// (only violated limits were counted), so the command printed neither its
+/// odds nor the inputs' effects on its metric, the answer a study whose runs
+/// are all safe exists to give. Every limit is listed now; one no run can
+/// violate (the speed never exceeds its initial 100 m/s at most) has 0 of
+/// N and Wilson's upper bound z^2 / (N + z^2) = 0.08764 at N = 40.
+#[test]
+fn a_limit_no_run_violates_is_listed_with_its_upper_bound() {
+    let d = tempfile::tempdir().unwrap();
+    let never = r#"
+[[metrics]]
+name = "peak_speed_m_s"
+kind = "max-abs"
+signal = "left.v1"
+
+[[limits]]
+metric = "peak_speed_m_s"
+max = 1000.0
+why = "above any initial velocity drawn"
+"#;
+    free_mass_scenario_with(d.path(), never);
+    let mc = study(d.path(), "mc", &velocity_study("monte-carlo", 40, 5));
+    let s = run_in_process(&mc, &d.path().join("mc"), 2);
+    let names: Vec<&str> = s.violations.iter().map(|v| v.limit.as_str()).collect();
+    assert_eq!(names, ["amplitude_m", "peak_speed_m_s"], "{:?}", s.violations);
+    let never = &s.violations[1].odds;
+    let z2 = 1.959963984540054_f64.powi(2);
+    assert_eq!((never.count, never.of), (0, 40));
+    assert!((never.interval_95[1] - z2 / (40.0 + z2)).abs() < 1e-12, "{never:?}");
+    assert!(s.rank_correlation.contains_key("peak_speed_m_s"));
 }

@@ -66,6 +66,7 @@ pub fn run_sweep(sweep: &Sweep, opts: &SweepOptions) -> Result<SweepReport, Stri
     if !probe.spec.limits.is_empty() {
         metrics.extend(["safe".into(), "violated".into()]);
     }
+    let limited = limited_metrics(&probe);
     if sweep.timeout_s.is_some() && matches!(opts.runner, Runner::InThread) {
         return Err(format!(
             "{}: timeout_s needs each run in a process of its own (as `tailhook sweep` runs them)",
@@ -100,7 +101,7 @@ pub fn run_sweep(sweep: &Sweep, opts: &SweepOptions) -> Result<SweepReport, Stri
     let table = opts.out_dir.join(table_name(shard));
     table::write(&table, &sweep.keys, &metrics, &rows)?;
     let statistics = match shard {
-        None => Some(statistics::compute(sweep, &table)?),
+        None => Some(statistics::compute(sweep, &limited, &table)?),
         Some(_) => None,
     };
     let manifest = Manifest {
@@ -118,6 +119,17 @@ pub fn run_sweep(sweep: &Sweep, opts: &SweepOptions) -> Result<SweepReport, Stri
     };
     write_manifest(&opts.out_dir.join(manifest_name(shard)), &manifest)?;
     Ok(SweepReport { table, manifest })
+}
+
+/// The metrics the scenario's `[[limits]]` bound, each once, in order.
+fn limited_metrics(scenario: &crate::scenario::Scenario) -> Vec<String> {
+    let mut limited: Vec<String> = Vec::new();
+    for l in &scenario.spec.limits {
+        if !limited.contains(&l.metric) {
+            limited.push(l.metric.clone());
+        }
+    }
+    limited
 }
 
 /// The path from the filesystem root where it exists, so a merge or a plot
@@ -138,7 +150,9 @@ pub fn merge(dir: &Path) -> Result<(Manifest, usize), String> {
     let table::Merged { manifest: mut merged, shards } = table::merge(dir)?;
     let sweep =
         Sweep::load(&merged.sweep).map_err(|e| format!("{e} (the sweep file of the shards in {})", dir.display()))?;
-    merged.statistics = Some(statistics::compute(&sweep, &dir.join(table_name(None)))?);
+    let first = sweep.runs.first().ok_or_else(|| format!("{}: the sweep has no runs", merged.sweep.display()))?;
+    let probe = load_with(&sweep.scenario, &sweep.edits(first)).map_err(|e| e.to_string())?;
+    merged.statistics = Some(statistics::compute(&sweep, &limited_metrics(&probe), &dir.join(table_name(None)))?);
     write_manifest(&dir.join(manifest_name(None)), &merged)?;
     Ok((merged, shards))
 }

@@ -198,8 +198,8 @@ fn study_figures(
         let path = out.join(format!("tornado_{metric}.png"));
         if let Some(effects) = stats.morris.get(metric) {
             let items: Vec<(String, f64)> =
-                effects.iter().map(|(k, e)| (l.axis(k), l.scaled(metric, e.mu_star))).collect();
-            let sigma: Vec<f64> = effects.values().map(|e| l.scaled(metric, e.sigma)).collect();
+                effects.iter().map(|(k, e)| (l.axis(k), l.scaled(metric, e.mu_star).abs())).collect();
+            let sigma: Vec<f64> = effects.values().map(|e| l.scaled(metric, e.sigma).abs()).collect();
             let title = format!("Morris screening: effect of each input on {} (bar mu*, line sigma)", l.axis(metric));
             study_plots::tornado(
                 &path,
@@ -211,7 +211,8 @@ fn study_figures(
             .map_err(|e| format!("tornado of {metric}: {e}"))?;
             written.push(path);
         } else if let Some(rho) = stats.rank_correlation.get(metric) {
-            let items: Vec<(String, f64)> = rho.iter().map(|(k, r)| (l.axis(k), *r)).collect();
+            let items: Vec<(String, f64)> =
+                rho.iter().map(|(k, r)| (l.axis(k), displayed_correlation(l, k, metric, *r))).collect();
             let title = format!("Which input drives {}: rank correlation", l.axis(metric));
             study_plots::tornado(&path, &title, "Spearman rank correlation", &items, None)
                 .map_err(|e| format!("tornado of {metric}: {e}"))?;
@@ -219,6 +220,13 @@ fn study_figures(
         }
     }
     Ok(written)
+}
+
+/// The rank correlation `r` of `key` with `metric` between the quantities
+/// as labelled: a negative display scale (x0 shown as the distance d =
+/// -x0) reverses the ranks, so it flips the sign.
+fn displayed_correlation(l: &crate::labels::Labels, key: &str, metric: &str, r: f64) -> f64 {
+    l.scaled(key, 1.0).signum() * l.scaled(metric, 1.0).signum() * r
 }
 
 /// A table cell as a plotted number: a number, or a verdict's `true` /
@@ -252,6 +260,22 @@ mod tests {
             labels,
             timeout_s: None,
         }
+    }
+
+    /// Regression: the shipped study's tornado showed the touchdown
+    /// distance d lowering the pendant's peak (rho -0.59) when it raises it:
+    /// the correlation was x0's and the label d = -x0's. A negative scale
+    /// on either side flips the sign; a positive one (kN) does not.
+    #[test]
+    fn tornado_correlations_follow_the_labels_sign() {
+        let label = |scale: f64| Label { name: "n".into(), unit: None, scale, legend: true };
+        let mut l = Labels::default();
+        l.0.insert("x0".into(), label(-1.0));
+        l.0.insert("tension".into(), label(1e-3));
+        l.0.insert("depth".into(), label(-1.0));
+        assert_eq!(displayed_correlation(&l, "x0", "tension", -0.59), 0.59);
+        assert_eq!(displayed_correlation(&l, "speed", "tension", 0.29), 0.29);
+        assert_eq!(displayed_correlation(&l, "x0", "depth", 0.3), 0.3);
     }
 
     fn table(text: &str) -> (csv::StringRecord, Vec<csv::StringRecord>) {

@@ -39,7 +39,9 @@ impl Proportion {
     }
 }
 
-/// One limit's violations: its metric (or `run failed`) and how often.
+/// One limit's violations: its metric (or `run failed`) and how often;
+/// a limit no run violated is listed too, with its 0 and the interval
+/// that bounds the odds from above.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Violation {
     pub limit: String,
@@ -87,7 +89,9 @@ pub struct Statistics {
     /// `[[limits]]`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub safe: Option<Proportion>,
-    /// Each violated limit among the runs with a verdict, most frequent first.
+    /// Each limit among the runs with a verdict (every limited metric, and
+    /// `run failed` when a run failed), most frequent first; ties keep the
+    /// scenario's order.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub violations: Vec<Violation>,
     /// Every numeric metric column.
@@ -142,8 +146,9 @@ fn number(cell: &str) -> Option<f64> {
     }
 }
 
-/// The statistics of the table at `path`, made by `sweep`.
-pub fn compute(sweep: &Sweep, path: &Path) -> Result<Statistics, String> {
+/// The statistics of the table at `path`, made by `sweep`; `limited`: the
+/// metrics the scenario's `[[limits]]` bound, in their order.
+pub fn compute(sweep: &Sweep, limited: &[String], path: &Path) -> Result<Statistics, String> {
     let t = Table::read(path)?;
     let status = t.column("status").ok_or_else(|| format!("{}: no `status` column", path.display()))?;
     let ok_rows: Vec<&csv::StringRecord> = t.rows.iter().filter(|r| r.get(status) == Some("ok")).collect();
@@ -153,7 +158,7 @@ pub fn compute(sweep: &Sweep, path: &Path) -> Result<Statistics, String> {
             t.rows.iter().filter(|r| matches!(r.get(safe), Some("true" | "false"))).collect();
         let n_safe = judged.iter().filter(|r| r.get(safe) == Some("true")).count();
         s.safe = Some(Proportion::wilson(n_safe, judged.len()));
-        let mut counts: IndexMap<String, usize> = IndexMap::new();
+        let mut counts: IndexMap<String, usize> = limited.iter().map(|m| (m.clone(), 0)).collect();
         for r in &judged {
             let lines: Vec<String> = serde_json::from_str(r.get(violated).unwrap_or("[]")).unwrap_or_default();
             let mut limits: Vec<String> = lines.iter().map(|l| limit_of(l)).collect();

@@ -7,7 +7,7 @@ use tailhook_master::sweep::statistics::{Proportion, Statistics};
 
 fn odds(p: &Proportion) -> String {
     format!(
-        "{} (95 % interval {}-{}; {} of {})",
+        "{} (95 % interval {}-{}; {} of {} runs with a verdict)",
         significant(p.probability, 3),
         significant(p.interval_95[0], 3),
         significant(p.interval_95[1], 3),
@@ -20,7 +20,7 @@ fn odds(p: &Proportion) -> String {
 /// whose effects are printed (every metric's are in sweep.json).
 pub fn print(s: &Statistics) {
     if let Some(safe) = &s.safe {
-        println!("P(safe) = {} runs with a verdict", odds(safe));
+        println!("P(safe) = {}", odds(safe));
         if safe.of < s.runs {
             println!("  ({} of {} runs have no verdict: interrupted or not started)", s.runs - safe.of, s.runs);
         }
@@ -49,6 +49,10 @@ pub fn print(s: &Statistics) {
     }
     let shown = |metric: &str| metric == "safe" || s.violations.iter().any(|v| v.limit == metric);
     for (metric, effects) in s.morris.iter().filter(|(m, _)| shown(m)) {
+        if effects.values().all(|e| e.mu_star == 0.0) {
+            println!("Morris effects on {metric}: none (every run gave the same value)");
+            continue;
+        }
         println!("Morris effects on {metric} (mean |effect| mu*, spread sigma, over the input's quantile range):");
         let mut sorted: Vec<_> = effects.iter().collect();
         sorted.sort_by(|a, b| b.1.mu_star.total_cmp(&a.1.mu_star));
@@ -61,6 +65,9 @@ pub fn print(s: &Statistics) {
                 e.effects
             );
         }
+    }
+    if s.safe.is_some() && !s.rank_correlation.is_empty() && !s.rank_correlation.contains_key("safe") {
+        println!("rank correlation with safe: none (every run has the same verdict)");
     }
     for (metric, rho) in s.rank_correlation.iter().filter(|(m, _)| shown(m)) {
         println!("rank correlation of each input with {metric}:");
