@@ -136,7 +136,8 @@ pub fn tornado(
         .y_labels(0)
         .x_desc(x_label)
         .label_style((FONT, 16))
-        .x_label_formatter(&|x| tick(*x, big))
+        // (the zero tick comes out as -1e-17 on a symmetric axis: "-0")
+        .x_label_formatter(&|x| tick(if x.abs() < 1e-9 * big { 0.0 } else { *x }, big))
         .draw()
         .map_err(|x| e(&x))?;
     // The names are drawn beside their bars, not as axis ticks: the mesh
