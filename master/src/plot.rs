@@ -1,6 +1,7 @@
 //! PNG plots without system fonts: plotters with its ab_glyph text renderer
 //! and the DejaVu Sans face bundled by the `dejavu` crate.
 
+use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 use std::path::Path;
@@ -102,6 +103,49 @@ pub fn loglog(path: &Path, title: &str, x_label: &str, y_label: &str, series: &[
     image.present().map_err(|x| e(&x))
 }
 
+/// The x and y ranges of `points` (finite, not empty), widened by 5 % each
+/// side, or about the value when all are equal, so no point sits on a frame.
+pub(crate) fn padded_bounds(points: &[(f64, f64)]) -> ((f64, f64), (f64, f64)) {
+    let (mut x0, mut x1, mut y0, mut y1) = (f64::MAX, f64::MIN, f64::MAX, f64::MIN);
+    for (x, y) in points {
+        (x0, x1, y0, y1) = (x0.min(*x), x1.max(*x), y0.min(*y), y1.max(*y));
+    }
+    let pad = |a: f64, b: f64| {
+        let d = if b > a { 0.05 * (b - a) } else { 0.5 * a.abs().max(1.0) };
+        (a - d, b + d)
+    };
+    (pad(x0, x1), pad(y0, y1))
+}
+
+/// Linear axes over `xs` and `ys` on `area` with the project's caption,
+/// label areas, font and tick format, the mesh drawn.
+pub(crate) fn linear_chart<'a, DB: DrawingBackend + 'a>(
+    area: &'a DrawingArea<DB, plotters::coord::Shift>,
+    title: &str,
+    x_label: &str,
+    y_label: &str,
+    (x0, x1): (f64, f64),
+    (y0, y1): (f64, f64),
+) -> Result<ChartContext<'a, DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>, String> {
+    let mut chart = ChartBuilder::on(area)
+        .caption(title, (FONT, 24))
+        .margin(20)
+        .x_label_area_size(50)
+        .y_label_area_size(90)
+        .build_cartesian_2d(x0..x1, y0..y1)
+        .map_err(|x| x.to_string())?;
+    chart
+        .configure_mesh()
+        .x_desc(x_label)
+        .y_desc(y_label)
+        .label_style((FONT, 16))
+        .y_label_formatter(&|y| tick(*y, y0.abs().max(y1.abs())))
+        .x_label_formatter(&|x| tick(*x, x0.abs().max(x1.abs())))
+        .draw()
+        .map_err(|x| x.to_string())?;
+    Ok(chart)
+}
+
 /// A chart with linear axes of `series` (lines; a series of one point is a
 /// marker), the legend beside it.
 pub fn lines(path: &Path, title: &str, x_label: &str, y_label: &str, series: &[Series]) -> Result<(), String> {
@@ -111,38 +155,12 @@ pub fn lines(path: &Path, title: &str, x_label: &str, y_label: &str, series: &[S
     if finite.is_empty() {
         return Err("nothing finite to plot".into());
     }
-    let (mut x0, mut x1, mut y0, mut y1) = (f64::MAX, f64::MIN, f64::MAX, f64::MIN);
-    for (x, y) in &finite {
-        x0 = x0.min(*x);
-        x1 = x1.max(*x);
-        y0 = y0.min(*y);
-        y1 = y1.max(*y);
-    }
-    let pad = |a: f64, b: f64| {
-        let d = if b > a { 0.05 * (b - a) } else { 0.5 * a.abs().max(1.0) };
-        (a - d, b + d)
-    };
-    let ((x0, x1), (y0, y1)) = (pad(x0, x1), pad(y0, y1));
+    let (xs, ys) = padded_bounds(&finite);
     let image = BitMapBackend::new(path, (image_width(series), HEIGHT)).into_drawing_area();
     let e = |e: &dyn std::fmt::Display| e.to_string();
     image.fill(&WHITE).map_err(|x| e(&x))?;
     let (root, panel) = image.split_horizontally(PLOT_WIDTH);
-    let mut chart = ChartBuilder::on(&root)
-        .caption(title, (FONT, 24))
-        .margin(20)
-        .x_label_area_size(50)
-        .y_label_area_size(90)
-        .build_cartesian_2d(x0..x1, y0..y1)
-        .map_err(|x| e(&x))?;
-    chart
-        .configure_mesh()
-        .x_desc(x_label)
-        .y_desc(y_label)
-        .label_style((FONT, 16))
-        .y_label_formatter(&|y| tick(*y, y0.abs().max(y1.abs())))
-        .x_label_formatter(&|x| tick(*x, x0.abs().max(x1.abs())))
-        .draw()
-        .map_err(|x| e(&x))?;
+    let mut chart = linear_chart(&root, title, x_label, y_label, xs, ys)?;
     for (i, s) in series.iter().enumerate() {
         let colour = Palette99::pick(i).to_rgba();
         let pts: Vec<(f64, f64)> = s.points.iter().copied().filter(|(x, y)| x.is_finite() && y.is_finite()).collect();

@@ -2,7 +2,8 @@
 //! a tornado of input effects, and the verdict of each run over two inputs.
 //! Same renderer, font and sizes as [`crate::plot`].
 
-use crate::plot::{FONT, HEIGHT, PLOT_WIDTH, register_font, tick};
+use crate::plot::{FONT, HEIGHT, PLOT_WIDTH, linear_chart, padded_bounds, register_font, tick};
+use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 use std::path::Path;
@@ -15,6 +16,21 @@ fn e(x: &dyn std::fmt::Display) -> String {
 /// print by their markers too (filled dot, cross).
 const SAFE: RGBColor = RGBColor(26, 150, 65);
 const UNSAFE: RGBColor = RGBColor(215, 25, 28);
+
+/// The series' legend in a framed box at `at`.
+fn framed_legend<'a, DB: DrawingBackend + 'a>(
+    chart: &mut ChartContext<'a, DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>,
+    at: SeriesLabelPosition,
+) -> Result<(), String> {
+    chart
+        .configure_series_labels()
+        .position(at)
+        .label_font((FONT, 16))
+        .background_style(WHITE.mix(0.9))
+        .border_style(BLACK)
+        .draw()
+        .map_err(|x| x.to_string())
+}
 
 /// A histogram of `values` in `bins` equal bins over their range (widened
 /// to show every mark), with each mark (a limit's bound) a labelled
@@ -87,14 +103,7 @@ pub fn histogram(
             .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 30, y)], UNSAFE.stroke_width(3)));
     }
     if !marks.is_empty() {
-        chart
-            .configure_series_labels()
-            .position(legend_at)
-            .label_font((FONT, 16))
-            .background_style(WHITE.mix(0.9))
-            .border_style(BLACK)
-            .draw()
-            .map_err(|x| e(&x))?;
+        framed_legend(&mut chart, legend_at)?;
     }
     image.present().map_err(|x| e(&x))
 }
@@ -177,33 +186,10 @@ pub fn verdict(
     if all.is_empty() {
         return Err("no runs with a verdict to plot".into());
     }
-    let (mut x0, mut x1, mut y0, mut y1) = (f64::MAX, f64::MIN, f64::MAX, f64::MIN);
-    for (x, y) in &all {
-        (x0, x1, y0, y1) = (x0.min(*x), x1.max(*x), y0.min(*y), y1.max(*y));
-    }
-    let pad = |a: f64, b: f64| {
-        let d = if b > a { 0.05 * (b - a) } else { 0.5 * a.abs().max(1.0) };
-        (a - d, b + d)
-    };
-    let ((x0, x1), (y0, y1)) = (pad(x0, x1), pad(y0, y1));
+    let (xs, ys) = padded_bounds(&all);
     let image = BitMapBackend::new(path, (PLOT_WIDTH, HEIGHT)).into_drawing_area();
     image.fill(&WHITE).map_err(|x| e(&x))?;
-    let mut chart = ChartBuilder::on(&image)
-        .caption(title, (FONT, 24))
-        .margin(20)
-        .x_label_area_size(50)
-        .y_label_area_size(90)
-        .build_cartesian_2d(x0..x1, y0..y1)
-        .map_err(|x| e(&x))?;
-    chart
-        .configure_mesh()
-        .x_desc(x_label)
-        .y_desc(y_label)
-        .label_style((FONT, 16))
-        .x_label_formatter(&|x| tick(*x, x0.abs().max(x1.abs())))
-        .y_label_formatter(&|y| tick(*y, y0.abs().max(y1.abs())))
-        .draw()
-        .map_err(|x| e(&x))?;
+    let mut chart = linear_chart(&image, title, x_label, y_label, xs, ys)?;
     chart
         .draw_series(safe.iter().map(|p| Circle::new(*p, 4, SAFE.filled())))
         .map_err(|x| e(&x))?
@@ -214,13 +200,7 @@ pub fn verdict(
         .map_err(|x| e(&x))?
         .label(format!("not safe ({})", not_safe.len()))
         .legend(|(x, y)| Cross::new((x + 10, y), 5, UNSAFE.stroke_width(2)));
-    chart
-        .configure_series_labels()
-        .label_font((FONT, 16))
-        .background_style(WHITE.mix(0.9))
-        .border_style(BLACK)
-        .draw()
-        .map_err(|x| e(&x))?;
+    framed_legend(&mut chart, SeriesLabelPosition::MiddleRight)?;
     image.present().map_err(|x| e(&x))
 }
 
