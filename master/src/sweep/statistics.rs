@@ -35,7 +35,11 @@ impl Proportion {
         let denom = 1.0 + z2 / n;
         let centre = (p + z2 / (2.0 * n)) / denom;
         let half = Z95 * (p * (1.0 - p) / n + z2 / (4.0 * n * n)).sqrt() / denom;
-        Self { count, of, probability: p, interval_95: [(centre - half).max(0.0), (centre + half).min(1.0)] }
+        // At 0 or all of n the interval's end is exactly 0 or 1; evaluated,
+        // centre - half leaves a rounding residue (2e-19 at 0 of 1000).
+        let lower = if count == 0 { 0.0 } else { (centre - half).max(0.0) };
+        let upper = if count == of { 1.0 } else { (centre + half).min(1.0) };
+        Self { count, of, probability: p, interval_95: [lower, upper] }
     }
 }
 
@@ -348,6 +352,23 @@ mod tests {
         let z = Proportion::wilson(0, 20);
         assert_eq!(z.interval_95[0], 0.0);
         assert!((z.interval_95[1] - 0.16113).abs() < 1e-5, "{z:?}");
+    }
+
+    /// Regression: 0 of 1000 printed its interval as 2.17e-19 - 0.00383,
+    /// the rounding residue of centre - half. The ends at 0 and at all of
+    /// N are exact; the other ends are z^2 / (N + z^2) and its complement.
+    #[test]
+    fn wilson_bounds_are_exact_at_none_and_all() {
+        let z2 = Z95 * Z95;
+        for n in [1, 40, 400, 1000, 12345] {
+            let none = Proportion::wilson(0, n);
+            let all = Proportion::wilson(n, n);
+            assert_eq!(none.interval_95[0], 0.0, "0 of {n}");
+            assert_eq!(all.interval_95[1], 1.0, "{n} of {n}");
+            let bound = z2 / (n as f64 + z2);
+            assert!((none.interval_95[1] - bound).abs() < 1e-15, "{none:?}");
+            assert!((1.0 - all.interval_95[0] - bound).abs() < 1e-15, "{all:?}");
+        }
     }
 
     #[test]
