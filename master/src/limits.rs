@@ -35,6 +35,18 @@ pub struct LimitSpec {
     pub why: Option<String>,
 }
 
+/// The metrics `limits` bound, each once, in the order they first appear
+/// (a metric may have a `max` entry and a `min` entry apart).
+pub fn limited_metrics(limits: &[LimitSpec]) -> Vec<String> {
+    let mut metrics: Vec<String> = Vec::new();
+    for l in limits {
+        if !metrics.contains(&l.metric) {
+            metrics.push(l.metric.clone());
+        }
+    }
+    metrics
+}
+
 /// The checked limits of a scenario.
 #[derive(Debug, Clone, Default)]
 pub struct Limits {
@@ -166,6 +178,17 @@ impl crate::observe::RunObserver for Limits {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Regression: the sweep's figures took the limited metrics with
+    /// `dedup`, which drops only neighbours, so a metric with a `max` and a
+    /// later `min` entry got its histogram and tornado drawn twice. Each
+    /// metric comes once, first appearance first.
+    #[test]
+    fn limited_metrics_are_unique_even_when_apart() {
+        let spec = |metric: &str| LimitSpec { metric: metric.into(), max: Some(1.0), min: None, why: None };
+        let l = [spec("runout_m"), spec("tension_n"), spec("runout_m"), spec("arrested")];
+        assert_eq!(limited_metrics(&l), ["runout_m", "tension_n", "arrested"]);
+    }
 
     fn limits(text: &str) -> Result<Limits, String> {
         let d = tempfile::tempdir().unwrap();

@@ -18,6 +18,7 @@ pub mod table;
 pub use child::{Runner, TERM_GRACE_S};
 pub use spec::{Design, Expand, PlotKind, RunSpec, Shard, Sweep, SweepPlot};
 
+use crate::limits::limited_metrics;
 use crate::run::{RunOptions, run};
 use crate::scenario::load_with;
 use rayon::prelude::*;
@@ -66,7 +67,7 @@ pub fn run_sweep(sweep: &Sweep, opts: &SweepOptions) -> Result<SweepReport, Stri
     if !probe.spec.limits.is_empty() {
         metrics.extend(["safe".into(), "violated".into()]);
     }
-    let limited = limited_metrics(&probe);
+    let limited = limited_metrics(&probe.spec.limits);
     if sweep.timeout_s.is_some() && matches!(opts.runner, Runner::InThread) {
         return Err(format!(
             "{}: timeout_s needs each run in a process of its own (as `tailhook sweep` runs them)",
@@ -121,17 +122,6 @@ pub fn run_sweep(sweep: &Sweep, opts: &SweepOptions) -> Result<SweepReport, Stri
     Ok(SweepReport { table, manifest })
 }
 
-/// The metrics the scenario's `[[limits]]` bound, each once, in order.
-fn limited_metrics(scenario: &crate::scenario::Scenario) -> Vec<String> {
-    let mut limited: Vec<String> = Vec::new();
-    for l in &scenario.spec.limits {
-        if !limited.contains(&l.metric) {
-            limited.push(l.metric.clone());
-        }
-    }
-    limited
-}
-
 /// The path from the filesystem root where it exists, so a merge or a plot
 /// run from another folder (a Slurm job's) finds the sweep file.
 fn absolute(path: &Path) -> PathBuf {
@@ -152,7 +142,8 @@ pub fn merge(dir: &Path) -> Result<(Manifest, usize), String> {
         Sweep::load(&merged.sweep).map_err(|e| format!("{e} (the sweep file of the shards in {})", dir.display()))?;
     let first = sweep.runs.first().ok_or_else(|| format!("{}: the sweep has no runs", merged.sweep.display()))?;
     let probe = load_with(&sweep.scenario, &sweep.edits(first)).map_err(|e| e.to_string())?;
-    merged.statistics = Some(statistics::compute(&sweep, &limited_metrics(&probe), &dir.join(table_name(None)))?);
+    merged.statistics =
+        Some(statistics::compute(&sweep, &limited_metrics(&probe.spec.limits), &dir.join(table_name(None)))?);
     write_manifest(&dir.join(manifest_name(None)), &merged)?;
     Ok((merged, shards))
 }

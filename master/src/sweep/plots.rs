@@ -163,11 +163,10 @@ fn study_figures(
     let out = dir.join("plots");
     let l = &sweep.labels;
     let mut written = Vec::new();
-    let mut limited: Vec<&str> = limits.iter().map(|x| x.metric.as_str()).collect();
-    limited.dedup();
+    let limited = crate::limits::limited_metrics(limits);
     if sweep.design == Design::Sampled {
-        for metric in &limited {
-            let Some(c) = header.iter().position(|h| h == *metric) else { continue };
+        for metric in limited.iter().map(String::as_str) {
+            let Some(c) = header.iter().position(|h| h == metric) else { continue };
             let values: Vec<f64> =
                 rows.iter().filter_map(|r| cell_number(&r[c])).map(|v| l.scaled(metric, v)).collect();
             if values.is_empty() {
@@ -175,7 +174,7 @@ fn study_figures(
             }
             let marks: Vec<(f64, String)> = limits
                 .iter()
-                .filter(|x| x.metric == *metric)
+                .filter(|x| x.metric == metric)
                 .flat_map(|x| {
                     let why = x.why.as_deref().map(|w| format!(": {w}")).unwrap_or_default();
                     x.max
@@ -193,7 +192,7 @@ fn study_figures(
         }
     }
     let Some(stats) = statistics(dir) else { return Ok(written) };
-    let targets: Vec<&str> = std::iter::once("safe").chain(limited.iter().copied()).collect();
+    let targets: Vec<&str> = std::iter::once("safe").chain(limited.iter().map(String::as_str)).collect();
     for metric in targets {
         let path = out.join(format!("tornado_{metric}.png"));
         if let Some(effects) = stats.morris.get(metric) {

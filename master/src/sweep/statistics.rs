@@ -165,8 +165,12 @@ pub fn compute(sweep: &Sweep, limited: &[String], path: &Path) -> Result<Statist
         let mut counts: IndexMap<String, usize> = limited.iter().map(|m| (m.clone(), 0)).collect();
         for r in &judged {
             let lines: Vec<String> = serde_json::from_str(r.get(violated).unwrap_or("[]")).unwrap_or_default();
-            let mut limits: Vec<String> = lines.iter().map(|l| limit_of(l)).collect();
-            limits.dedup();
+            let mut limits: Vec<String> = Vec::new();
+            for l in lines.iter().map(|l| limit_of(l)) {
+                if !limits.contains(&l) {
+                    limits.push(l);
+                }
+            }
             for l in limits {
                 *counts.entry(l).or_default() += 1;
             }

@@ -16,8 +16,8 @@ fn odds(p: &Proportion) -> String {
     )
 }
 
-/// Prints `s`; `limited`: the metrics the scenario's `[[limits]]` bound,
-/// whose effects are printed (every metric's are in sweep.json).
+/// Prints `s`: the effects on `safe` and on each limited metric (every
+/// metric's are in sweep.json).
 pub fn print(s: &Statistics) {
     if let Some(safe) = &s.safe {
         println!("P(safe) = {}", odds(safe));
