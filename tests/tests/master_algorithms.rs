@@ -224,6 +224,47 @@ fn parallel_jacobi_is_bit_identical_to_serial() {
     }
 }
 
+/// Gauss-Seidel with two threads steps each run of neighbours in its order
+/// that read nothing from one another at once (issue 21), where that pays:
+/// on the roll-0 landing the three gears, which read only the airframe, and
+/// the three tires, which read only their gears. With FE tires (about a
+/// millisecond a step each) the tires' group goes to the pool after the
+/// first 200 steps; the point tires' and the gears' steps cost too little
+/// for the pool's round trip. A unit of such a group sees none of its
+/// group's end-of-step outputs in the serial pass either, so every value
+/// recorded at every macro step is the serial run's to the bit.
+#[test]
+#[ignore = "slow (15 s): the full suite runs it, cargo test --release --workspace -- --include-ignored"]
+fn gauss_seidel_steps_independent_neighbours_concurrently_to_the_serial_bit() {
+    let base = tailhook_tests::shipped_text("scenarios/paper/landing_roll_0.toml");
+    assert!(base.contains("stop_time = 1.0") && base.contains("record_every = 1e-3"), "the scenario moved");
+    let run = |threads: usize, fe: bool| {
+        let mut text = base
+            .replace("stop_time = 1.0", "stop_time = 0.05")
+            .replace("record_every = 1e-3", "record_every = 1e-4")
+            .replace("[master]\n", &format!("[master]\nthreads = {threads}\n"))
+            + "\n[record]\ncsv = true\n";
+        if fe {
+            text = text.replace("plugin = \"tire-point\"", "plugin = \"tire-fe\"");
+        }
+        let d = tempfile::tempdir().unwrap();
+        let out = run_text(d.path(), &text).unwrap();
+        assert!(out.failure.is_none(), "{:?}", out.failure);
+        let csv = std::fs::read_to_string(out.recording_path.with_file_name("recording.csv")).unwrap();
+        (csv, out.summary["algorithm_report"].clone())
+    };
+    let (_, point) = run(2, false);
+    assert_eq!(point["independent_groups"], 2, "{point}");
+    assert_eq!(point["concurrent_groups"], serde_json::json!([]), "{point}");
+    let (serial, report1) = run(1, true);
+    let (parallel, report2) = run(2, true);
+    assert_eq!(report1["concurrent_groups"], serde_json::json!([]), "{report1}");
+    let groups: Vec<Vec<String>> = serde_json::from_value(report2["concurrent_groups"].clone()).unwrap();
+    assert_eq!(groups, [["tire_nlg", "tire_mlg_left", "tire_mlg_right"]], "{report2}");
+    assert!(serial.lines().count() > 490);
+    assert!(parallel == serial, "the two-thread recording differs from the serial one");
+}
+
 /// Regression (issue 16, item 9): `master.threads = 100000` spawned 17,000
 /// spinning threads. A pool never has more workers than the scenario has
 /// units (two here), and the run is the serial one.

@@ -66,7 +66,8 @@ pub fn from_spec(spec: &MasterSpec, sys: &System) -> Box<dyn Algorithm> {
                     .collect(),
                 None => sys.derived_order(),
             };
-            Box::new(GaussSeidel::new(order, sequence))
+            let threads = spec.threads().min(sys.units.len().max(1));
+            Box::new(GaussSeidel::new(order, sequence, threads, sys))
         }
         AlgorithmKind::Iterative => Box::new(Iterative::new(order, spec.iteration.clone().unwrap_or_default())),
     }

@@ -270,8 +270,8 @@ fn check_master(spec: &ScenarioSpec, file: &Path) -> Result<Clock, ScenarioError
             format!("expected a time after start_time ({} s), got {} s", m.start_time, m.stop_time),
         ));
     }
-    if m.threads.is_some() && m.algorithm != super::AlgorithmKind::Jacobi {
-        return Err(err("threads", "only the jacobi algorithm steps units in parallel".into()));
+    if m.threads.is_some() && m.algorithm == super::AlgorithmKind::Iterative {
+        return Err(err("threads", "only the jacobi and gauss-seidel algorithms step units in parallel".into()));
     }
     if let Some(it) = &m.iteration {
         if m.algorithm != super::AlgorithmKind::Iterative {

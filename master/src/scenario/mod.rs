@@ -207,8 +207,11 @@ pub struct MasterSpec {
     /// Gauss-Seidel order by unit name (default: derived from the connections).
     #[serde(default)]
     pub order: Option<Vec<String>>,
-    /// Jacobi worker threads: 1 (default) steps units in the master's thread,
-    /// 0 uses one per core; never more than the scenario has units.
+    /// Worker threads: 1 (default) steps units in the master's thread, 0
+    /// uses one per core; never more than the scenario has units. Jacobi
+    /// steps every unit concurrently, Gauss-Seidel each run of neighbours in
+    /// its order that read nothing from one another (the serial result to
+    /// the bit either way).
     #[serde(default)]
     pub threads: Option<usize>,
     /// Settings of the iterative algorithm (`[master.iteration]`).
@@ -220,7 +223,7 @@ pub struct MasterSpec {
 }
 
 impl MasterSpec {
-    /// Jacobi worker threads, with 0 meaning one per core.
+    /// Worker threads, with 0 meaning one per core.
     pub fn threads(&self) -> usize {
         match self.threads {
             None | Some(1) => 1,
