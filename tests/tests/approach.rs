@@ -83,9 +83,10 @@ fn the_controller_recovers_from_a_step_downdraft() {
 /// within 0.1 m of it at the touchdown, measured 0.013 m) at the path's
 /// sink, 60 tan(3.5 deg) = 3.670 m/s (bound 0.1 m/s: the hook's own
 /// swing; measured 3.654), and the arrest that follows is safe; the ledger
-/// closes within 5e-4 (measured 6.7e-5). Regression (the gears' fall): the
-/// struts' unsprung masses carried gravity but reported no potential
-/// energy, so on the 49 m descent each gear's ledger row missed m_u g dz
+/// closes within 5e-4 (measured 7.3e-5; 6.7e-5 before tire-point slid
+/// at mu). Regression (the gears' fall): the struts' unsprung masses
+/// carried gravity but reported no potential energy, so on the 49 m
+/// descent each gear's ledger row missed m_u g dz
 /// (-19.5 kJ nose, -38.6 kJ each main; closure 2.8e-3); now each row's
 /// residual is under 100 J (measured 2.4-6.5 J).
 #[test]

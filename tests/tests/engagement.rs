@@ -41,19 +41,23 @@ fn level_case_is_arrested_inside_the_mk7_envelope() {
     // the pendant below its breaking force) all hold: a safe arrestment.
     assert_eq!(num(&s, "arrested"), 1.0);
     assert_eq!(s["verdict"]["safe"], true, "{}", s["verdict"]);
-    // Engaged dragging on the deck after two flights (measured 23.4 and
-    // 4.1 mm), both under the pendant's top at 0.097 m: the hold-down
-    // damper's bounce rule (hold_down_damper_meets_the_bounce_criterion)
-    // leaves no flight the pendant can pass under. Regression: a flight the
+    // Engaged coming down from its second flight (measured 23.4 and 4.4
+    // mm), both under the pendant's top at 0.097 m: the hold-down damper's
+    // bounce rule (hold_down_damper_meets_the_bounce_criterion) leaves no
+    // flight the pendant can pass under. The seed (4.2) engages in the
+    // second rebound at d = 4 m too. Until tire-point's slip curve slid at
+    // mu (docs/calibration.md 26) the second flight was 4.1 mm and over
+    // before the pendant: "deck contact (drag)". Regression: a flight the
     // engagement interrupted was left out, so the list was empty.
-    assert_eq!(s["metrics"]["engagement_phase"], "deck contact (drag)");
+    assert_eq!(s["metrics"]["engagement_phase"], "downward phase of rebound 2");
     let heights = s["metrics"]["hook_rebound_heights_m"].as_array().unwrap();
     assert_eq!(heights.len(), 2, "{heights:?}");
     assert!(heights.iter().all(|h| (0.0..0.097).contains(&h.as_f64().unwrap())), "{heights:?}");
     // The energy ledger per unit closes: the units' residuals plus the
     // coupling's error within 5e-4 of the energy the run accounts for
-    // (measured 5.0e-5; 6.1e-5 before the gears booked their unsprung
-    // masses' potential energy, issue 23). Regressions: the pendant booked its contact and
+    // (measured 5.6e-5 since tire-point slides at mu, calibration 26; 5.0e-5
+    // before; 6.1e-5 before the gears booked their unsprung masses'
+    // potential energy, issue 23). Regressions: the pendant booked its contact and
     // dashpot dissipation with the half-step velocities the forces were
     // evaluated with, and its own books missed 3.7 MJ of the 42.4 MJ the
     // hook did on it (closure 8.4 %); each pendant element took only the

@@ -185,13 +185,15 @@ fn the_rising_deck_meets_the_main_wheels_when_the_closing_speed_says() {
 
 /// Issue 23: "the arrest on a pitching deck completes with the ledger
 /// closed within 0.1 %". The whole arrest on the rising, pitching deck:
-/// caught and stopped; the ledger closes within 5e-4 (measured 4.8e-5; the
-/// still deck's 5.0e-5); the ship's work through the deck (+162 kJ: the
+/// caught and stopped; the ledger closes within 5e-4 (measured 5.3e-5,
+/// 4.8e-5 before tire-point slid at mu; the still deck's 5.6e-5); the
+/// ship's work through the deck (+162 kJ: the
 /// rising deck lifts what lands on it) is the work the master's audit
 /// books on the deck's joins, to 1e-9 of it (measured 1.4e-15: the unit's
 /// quadrature of its own loads and the audit's are one integral).
 /// The same with 2 deg of roll at 12 s on top (the rolled deck's tilted
-/// supports, footprints and sheaves): closure 4.6e-5.
+/// supports, footprints and sheaves): closure 4.6e-5 (before tire-point
+/// slid at mu).
 #[test]
 #[ignore = "slow (16 s): the full suite runs it, cargo test --release --workspace -- --include-ignored"]
 fn the_arrest_on_a_pitching_deck_closes_its_ledger() {

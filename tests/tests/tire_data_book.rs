@@ -30,16 +30,17 @@ fn point_tire_meets_both_data_books() {
     }
 }
 
-/// tire-fe on the same sets: each loaded radius within 5 % of the sheet
-/// (the issue's figure; measured main -2.1 % / -4.1 %, nose +0.5 % /
-/// +3.6 %, docs/calibration.md entries 22 and 23).
+/// tire-fe on the same sets, each with its `[tire-fe]` rows: each loaded
+/// radius within 1 % of the sheet (the issue asks 5 %; measured main
+/// +0.07 % / -0.14 %, nose +0.13 % / -0.08 %: the sidewall and rubber are
+/// matched per tire, docs/calibration.md entries 22 and 23).
 #[test]
 #[ignore = "slow (40 s): the full suite runs it, cargo test --release --workspace -- --include-ignored"]
 fn fe_tire_meets_both_data_books() {
     for (scenario, rated, bottoming) in TIRES {
         let (r, b) = radii(scenario, "tire-fe");
         eprintln!("{scenario}: tire-fe rated {r:.5} m (sheet {rated}), bottoming {b:.5} m (sheet {bottoming})");
-        assert!((r / rated - 1.0).abs() < 0.05, "{scenario}: rated loaded radius {r}");
-        assert!((b / bottoming - 1.0).abs() < 0.05, "{scenario}: bottoming loaded radius {b}");
+        assert!((r / rated - 1.0).abs() < 0.01, "{scenario}: rated loaded radius {r}");
+        assert!((b / bottoming - 1.0).abs() < 0.01, "{scenario}: bottoming loaded radius {b}");
     }
 }

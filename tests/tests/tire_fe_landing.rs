@@ -6,8 +6,8 @@
 use tailhook_tests::run_text;
 
 /// The first 0.25 s: touchdown, the main gears' peak (about 0.17 s) and
-/// the nose gear's touchdown (about 0.10 s). Three FE tires cost about 50 s
-/// of wall time per simulated second; 0.25 s keeps the test near 15 s.
+/// the nose gear's touchdown (about 0.10 s). Three FE tires cost about 40 s
+/// of wall time per simulated second; 0.25 s keeps the test near 11 s.
 const STOP: &str = "stop_time = 0.25";
 
 const EXTRA_METRICS: &str = r#"
@@ -39,23 +39,28 @@ fn run(fe: bool) -> serde_json::Value {
     out.summary["metrics"].clone()
 }
 
-/// The fidelity swap of issue 19: the same tires (the data-book sets) at
-/// either level. What the issue asks, and what is met:
-/// - each main gear's peak strut force within 10 % (measured +7.9 %) and its
-///   first contact within 2 ms (measured 0.1 ms later with tire-fe);
-/// - the nose gear's peak within 10 %: NOT met, measured +53 % (+35 % in 2
-///   ms means). docs/results.md decomposes it, swapping one level at a time:
-///   the FE nose tire's load ripples at the element-passing frequency
-///   (1.4 kHz, 21 % rms at the axle) and the orifice's stroke rate picks it
-///   up; the FE tire carries 10.6 % more rolling at 60 m/s than standing at
-///   the same axle height (converged in mesh, penalty and damping; the
-///   rubber's inertia, not the centrifugal growth); the FE mains make the nose strike 4 %
-///   faster (+11 %). Asserted as measured (below 1.7) so a change shows, and
-///   left open in the issue.
-/// - the nose tire's first contact within 2 ms: measured 2.2 ms earlier (the
-///   mains' earlier touch pitches the nose down sooner), asserted below 3 ms.
+/// The fidelity swap of issue 19: the same tires (the data-book sets, each
+/// level with its own rows) at either level. What the issue asks, and what
+/// is met:
+/// - each main gear's peak strut force within 10 % (measured +0.7 %,
+///   asserted 5 %) and its first contact within 2 ms (measured 0.1 ms
+///   later with tire-fe, asserted 1 ms). Before tire-fe's sidewall and
+///   rubber were matched per tire (docs/calibration.md 23) the FE main tire
+///   was 14 % under its sheet's load at the rated deflection, bottomed on
+///   its rim in this landing and gave +7.9 %.
+/// - the nose gear's first contact within 2 ms: measured 0.0 ms (101.0 ms
+///   both), asserted 1 ms. Before tire-point's slip curve slid at mu
+///   (calibration 26) its spin-up drag was a third of tire-fe's, the
+///   airframe pitched down more slowly and the nose touched 1.4 ms later.
+/// - the nose gear's peak within 10 %: NOT met, measured +40 % (+29 % on
+///   80 elements around, with less element-passing ripple). docs/results.md
+///   decomposes it: between the sheet's two points the FE tire's curve is
+///   7-10 % stiffer where the peak is, it skids softer while it spins up
+///   (so it deflects 5 mm further), and the nose strut's force, 93 %
+///   orifice damping, goes with the square of its stroke rate. Asserted as
+///   measured (below 1.55) so a change shows, and left open in the issue.
 #[test]
-#[ignore = "slow (25 s): the full suite runs it, cargo test --release --workspace -- --include-ignored"]
+#[ignore = "slow (11 s): the full suite runs it, cargo test --release --workspace -- --include-ignored"]
 fn landing_with_fe_tires_compares_with_point_tires() {
     let point = run(false);
     let fe = run(true);
@@ -75,27 +80,28 @@ fn landing_with_fe_tires_compares_with_point_tires() {
     }
     let ratio = |k: &str| get(&fe, k) / get(&point, k);
     for k in ["mlg_left_max_force_n", "mlg_right_max_force_n"] {
-        assert!((ratio(k) - 1.0).abs() < 0.10, "{k}: ratio {}", ratio(k));
+        assert!((ratio(k) - 1.0).abs() < 0.05, "{k}: ratio {}", ratio(k));
     }
-    assert!(ratio("nlg_max_force_n") < 1.7, "nose gear: ratio {}", ratio("nlg_max_force_n"));
-    // The mains' first contact: the issue's 2 ms, measured 0.1 ms, bound 1 ms.
+    assert!(ratio("nlg_max_force_n") < 1.55, "nose gear: ratio {}", ratio("nlg_max_force_n"));
+    // First contacts: the issue's 2 ms; measured 0.1 / 0.0 ms, bound 1 ms.
     for (k, bound) in [
         ("mlg_left_first_contact_time_s", 0.001),
         ("mlg_right_first_contact_time_s", 0.001),
-        ("nlg_first_contact_time_s", 0.003),
+        ("nlg_first_contact_time_s", 0.001),
     ] {
         let dt = get(&fe, k) - get(&point, k);
         assert!(dt.abs() < bound, "{k} differs by {dt} s");
     }
-    // Stroke +0.8 %, bound 5 %; time of the strut peak 0.6 ms later, bound
-    // 3 ms; the lowest CG 10 mm lower, bound 30 mm.
+    // Stroke +0.1 %, bound 5 %; time of the strut peak 2.9 ms earlier (the
+    // FE tire's stiffer rolling), bound 5 ms; the lowest CG within 0.1 mm,
+    // bound 10 mm.
     assert!((ratio("mlg_left_max_stroke_m") - 1.0).abs() < 0.05, "stroke ratio {}", ratio("mlg_left_max_stroke_m"));
     let dt = get(&fe, "mlg_left_time_of_max_force_s") - get(&point, "mlg_left_time_of_max_force_s");
-    assert!(dt.abs() < 0.003, "time of peak strut force differs by {dt} s");
+    assert!(dt.abs() < 0.005, "time of peak strut force differs by {dt} s");
     let dz = get(&fe, "cg_height_min_m") - get(&point, "cg_height_min_m");
-    assert!(dz.abs() < 0.03, "lowest CG differs by {dz} m");
+    assert!(dz.abs() < 0.01, "lowest CG differs by {dz} m");
     // Left and right stay symmetric (wings level) within 3e-3 (measured
-    // 1.0e-3: the mesh is not mirror-symmetric across its mid-plane, so the
+    // 1.3e-4: the mesh is not mirror-symmetric across its mid-plane, so the
     // two tires' small lateral forces do not cancel exactly).
     let asymmetry = ratio("mlg_left_max_force_n") / ratio("mlg_right_max_force_n") - 1.0;
     assert!(asymmetry.abs() < 3e-3, "left / right {asymmetry}");

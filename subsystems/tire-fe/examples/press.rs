@@ -1,6 +1,7 @@
 //! Presses one FE tire onto the deck at constant axle speed and prints its
 //! load against loaded radius. `cargo run --release -p tailhook-tire-fe
-//! --example press -- NAME=VALUE ...` sets parameters (reals).
+//! --example press -- NAME=VALUE ...` sets parameters (reals; ply_rating and
+//! the element counts as whole numbers).
 
 use tailhook_interfaces::harness::UnitHarness;
 use tailhook_tire_fe::TireFe;
@@ -15,7 +16,7 @@ fn main() {
         match k {
             "speed" => speed = x,
             "depth" => depth = x,
-            _ if k.ends_with("_elements") => h.set_integer(k, x as i32),
+            _ if k == "ply_rating" || k.ends_with("_elements") => h.set_integer(k, x as i32),
             _ => h.set(k, x),
         }
     }

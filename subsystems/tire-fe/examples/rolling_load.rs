@@ -2,12 +2,14 @@
 //! height against the same tire pressed statically to the same deflection:
 //! how much the rolling itself adds. `cargo run --release -p
 //! tailhook-tire-fe --example rolling_load -- speed=60 deflection=0.045
-//! NAME=VALUE ...` (tire parameters, reals; ply_rating as a number).
+//! NAME=VALUE ...` (tire parameters, reals; ply_rating as a number). With
+//! `bearing_friction_torque=1e7` the wheel is held and the tire skids
+//! instead (the drag is then the friction's).
 
 use tailhook_interfaces::harness::UnitHarness;
 use tailhook_tire_fe::TireFe;
 
-fn run(args: &[(String, f64)], speed: f64, deflection: f64) -> (f64, f64) {
+fn run(args: &[(String, f64)], speed: f64, deflection: f64) -> (f64, f64, f64) {
     let mut h = UnitHarness::<TireFe>::new();
     for (k, x) in args {
         if k == "ply_rating" || k.ends_with("_elements") { h.set_integer(k, *x as i32) } else { h.set(k, *x) }
@@ -19,7 +21,7 @@ fn run(args: &[(String, f64)], speed: f64, deflection: f64) -> (f64, f64) {
     h.initialize().expect("initializes");
     let z_hold = h.get("inflated_radius") - deflection;
     let (dt, sink) = (1e-4, 0.5);
-    let (mut fz, mut top, mut n) = (0.0, 0.0, 0.0);
+    let (mut fz, mut fx, mut top, mut n) = (0.0, 0.0, 0.0, 0.0);
     for i in 0..4000 {
         let t = i as f64 * dt;
         let z = (z0 - sink * t).max(z_hold);
@@ -32,11 +34,12 @@ fn run(args: &[(String, f64)], speed: f64, deflection: f64) -> (f64, f64) {
         h.step(dt).expect("stable");
         if t > 0.25 {
             fz += h.get("vertical_load");
+            fx += h.get("longitudinal_force");
             top += h.get("profile_z[28]");
             n += 1.0;
         }
     }
-    (fz / n, top / n)
+    (fz / n, top / n, fx / n)
 }
 
 fn main() {
@@ -52,11 +55,12 @@ fn main() {
             _ => args.push((k.to_string(), x)),
         }
     }
-    let (still, top_still) = run(&args, 0.0, deflection);
-    let (rolling, top_rolling) = run(&args, speed, deflection);
+    let (still, top_still, _) = run(&args, 0.0, deflection);
+    let (rolling, top_rolling, drag) = run(&args, speed, deflection);
+    let ratio = rolling / still;
     println!(
-        "deflection {deflection} m: static {still:.0} N, rolling at {speed} m/s {rolling:.0} N ({:+.1} %); \
-         crown top {top_still:.4} -> {top_rolling:.4} m",
-        100.0 * (rolling / still - 1.0)
+        "deflection {deflection} m: static {still:.0} N, rolling at {speed} m/s {rolling:.0} N ({:+.1} %), \
+         drag {drag:.0} N; crown top {top_still:.4} -> {top_rolling:.4} m",
+        100.0 * (ratio - 1.0)
     );
 }

@@ -27,16 +27,19 @@ pub struct TireFeParameters {
     /// radius and rim width from the sheet; `tread_thickness` (m, the
     /// crown's rubber: default 0 takes the bottoming rule,
     /// loaded_radius_bottoming - flange tip radius, 48.3 mm on the main
-    /// tire [C 22]), `sidewall_thickness` (m; default 0 takes
-    /// the sheet's ply rating times [`SIDEWALL_PER_PLY`], 21.6 mm on the
-    /// main tire, 18 mm on the nose tire [C 23]); counts
+    /// tire [C 22]), `sidewall_thickness` (m; default 0.025, the main
+    /// tire's, matched per tire to its sheet: 14 mm on the nose tire, in
+    /// its set's `[tire-fe]` rows [C 23]; 0 takes the generic rule, the
+    /// ply rating times [`SIDEWALL_PER_PLY`]); counts
     /// `circumferential_elements` (40), `across_elements` (10),
     /// `thickness_elements` (2): the coarse mesh that makes a 1 s landing
     /// cost seconds [E].
     pub mesh: MeshSpec,
-    /// Eq. 11 from `mooney_rivlin_a` (Pa, default 1.05e6 [C 23]: 1.5 times
-    /// a tread compound's C10 of 0.7 MPa, for the cord-rubber sidewall),
-    /// `mooney_rivlin_b` (Pa, 0.2625e6 [C 23], a quarter of A as before) and
+    /// Eq. 11 from `mooney_rivlin_a` (Pa, default 1.65e6, the main tire's,
+    /// matched with its sidewall to its sheet; 1.05e6 on the nose tire
+    /// [C 23]: 1.5 to 2.4 times a tread compound's C10 of 0.7 MPa, for the
+    /// cord-rubber sidewall), `mooney_rivlin_b` (Pa, a quarter of A:
+    /// 0.4125e6, nose 0.2625e6 [C 23]) and
     /// `poisson_ratio` (default 0.49 [E]: rubber is nearer 0.4995; 0.49 is
     /// the reduced bulk modulus that affords a 10x larger step, and the gas,
     /// not the rubber's bulk, carries the load).
@@ -112,8 +115,9 @@ pub struct TireFeParameters {
 
 /// Sidewall rubber per unit of ply rating, m: 0.9 mm [C 23], a cord ply
 /// with its skim rubber (a ply rating counts about one such ply in a
-/// nylon bias tire [E]), matched with the Rivlin constants to the two
-/// sheets' loaded radii (docs/calibration.md entry 23).
+/// nylon bias tire [E]): the rule `sidewall_thickness = 0` takes for a
+/// tire with no matched set. With A = 1.05 MPa it places both shipped
+/// tires within 4 % of both sheet radii (docs/calibration.md entry 23).
 pub const SIDEWALL_PER_PLY: f64 = 0.9e-3;
 
 /// The parameters as declared (one field per FMI parameter).
@@ -149,9 +153,9 @@ impl Default for FeTireInputs {
         Self {
             template: TireTemplate::default(),
             tread_thickness: 0.0,
-            sidewall_thickness: 0.0,
-            mooney_rivlin_a: 1.05e6,
-            mooney_rivlin_b: 0.2625e6,
+            sidewall_thickness: 0.025,
+            mooney_rivlin_a: 1.65e6,
+            mooney_rivlin_b: 0.4125e6,
             poisson_ratio: 0.49,
             rubber_density: 1400.0,
             carcass_meridional: 2e7,
@@ -187,11 +191,18 @@ fn table() -> ParameterTable<FeTireInputs> {
             "rubber thickness at the crown (0: loaded_radius_bottoming - flange tip radius)",
             |p| &mut p.tread_thickness,
         ),
-        ("sidewall_thickness", "m", "rubber thickness of the sidewalls (0: ply_rating x 0.9 mm) [C 23]", |p| {
-            &mut p.sidewall_thickness
+        (
+            "sidewall_thickness",
+            "m",
+            "rubber thickness of the sidewalls, matched per tire (0: ply_rating x 0.9 mm) [C 23]",
+            |p| &mut p.sidewall_thickness,
+        ),
+        ("mooney_rivlin_a", "Pa", "Rivlin constant A of seed eq. 11, matched per tire [C 23]", |p| {
+            &mut p.mooney_rivlin_a
         }),
-        ("mooney_rivlin_a", "Pa", "Rivlin constant A of seed eq. 11 [C 23]", |p| &mut p.mooney_rivlin_a),
-        ("mooney_rivlin_b", "Pa", "Rivlin constant B of seed eq. 11 [C 23]", |p| &mut p.mooney_rivlin_b),
+        ("mooney_rivlin_b", "Pa", "Rivlin constant B of seed eq. 11, a quarter of A [C 23]", |p| {
+            &mut p.mooney_rivlin_b
+        }),
         ("poisson_ratio", "1", "small-strain Poisson's ratio nu of eq. 11 (< 0.5) [E]", |p| &mut p.poisson_ratio),
         ("rubber_density", "kg/m3", "density of the tread and sidewall elements [E]", |p| &mut p.rubber_density),
         ("carcass_meridional_stiffness", "N/m", "carcass membrane stiffness bead to bead [E]", |p| {

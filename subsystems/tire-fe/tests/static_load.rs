@@ -91,9 +91,9 @@ fn loaded_radius_at(c: &Curve, load: f64) -> f64 {
 
 /// The issue's check: pressed at its rated pressure, the FE tire carries the
 /// rated load at the sheet's loaded radius and the bottoming load at the
-/// bottoming radius, each within 5 % (measured 2.0 % and 4.0 % below: the
-/// coarse mesh is a little soft, and the crown rubber compresses by about
-/// 9 mm before the wall meets the flange tips; docs/calibration.md 22, 23).
+/// bottoming radius. The issue asks 5 %; the sidewall and rubber are matched
+/// to this tire's sheet (docs/calibration.md 22, 23), so the bound is 1 %,
+/// about 10x what the match left (measured +0.06 % and -0.06 %).
 #[test]
 #[ignore = "slow (25 s): the full suite runs it, cargo test --release --workspace -- --include-ignored"]
 fn load_deflection_and_footprint() {
@@ -104,8 +104,8 @@ fn load_deflection_and_footprint() {
         "main tire: rated load at {rated_radius:.4} m (sheet 0.3175), bottoming load at {bottoming_radius:.4} m \
          (sheet 0.2642)"
     );
-    assert!((rated_radius / 0.3175 - 1.0).abs() < 0.05, "rated loaded radius {rated_radius}");
-    assert!((bottoming_radius / 0.264_16 - 1.0).abs() < 0.05, "bottoming loaded radius {bottoming_radius}");
+    assert!((rated_radius / 0.3175 - 1.0).abs() < 0.01, "rated loaded radius {rated_radius}");
+    assert!((bottoming_radius / 0.264_16 - 1.0).abs() < 0.01, "bottoming loaded radius {bottoming_radius}");
     let height = c.inflated_radius - RIM_RADIUS;
     println!("inflated radius {:.6} m, section height {height:.4} m", c.inflated_radius);
     // The mesh is moulded smaller by its inflation growth, so the inflated
@@ -167,9 +167,10 @@ fn load_deflection_and_footprint() {
     println!("profile: bottom {bottom:?}, top {top:?}, forward {:?}", c.profile[0]);
 }
 
-/// The nose tire 22x6.6-10 from its set (scenarios/tires/22x6.6-10.toml):
-/// rated and bottoming loads at the sheet's loaded radii (9.4 in, 7.2 in)
-/// within 5 % (measured 0.4 % and 3.6 % above).
+/// The nose tire 22x6.6-10 from its set (scenarios/tires/22x6.6-10.toml,
+/// its `[tire-fe]` rows included): rated and bottoming loads at the sheet's
+/// loaded radii (9.4 in, 7.2 in) within 1 % (the issue asks 5 %; measured
+/// +0.14 % and -0.05 %).
 #[test]
 #[ignore = "slow (20 s): the full suite runs it, cargo test --release --workspace -- --include-ignored"]
 fn nose_tire_meets_its_data_book() {
@@ -185,6 +186,6 @@ fn nose_tire_meets_its_data_book() {
     let rated = loaded_radius_at(&c, 12_000.0 * 4.448_221_615_260_5);
     let bottoming = loaded_radius_at(&c, 36_000.0 * 4.448_221_615_260_5);
     println!("nose tire: rated load at {rated:.4} m (sheet 0.2388), bottoming load at {bottoming:.4} m (sheet 0.1829)");
-    assert!((rated / 0.238_76 - 1.0).abs() < 0.05, "rated loaded radius {rated}");
-    assert!((bottoming / 0.182_88 - 1.0).abs() < 0.05, "bottoming loaded radius {bottoming}");
+    assert!((rated / 0.238_76 - 1.0).abs() < 0.01, "rated loaded radius {rated}");
+    assert!((bottoming / 0.182_88 - 1.0).abs() < 0.01, "bottoming loaded radius {bottoming}");
 }

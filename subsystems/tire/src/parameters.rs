@@ -30,9 +30,16 @@ pub struct PointTireInputs {
     /// `vertical_damping` c_v, N.s/m. Default 4000 [E]: about 10 % of
     /// critical for a 100 kg unsprung mass on 3.6e6 N/m.
     pub vertical_damping: f64,
-    /// `B_x`, longitudinal magic-formula stiffness factor, 1. Default 10 [E].
+    /// `B_x`, longitudinal magic-formula stiffness factor, 1. Default 19
+    /// [E]: with C_x = 1 the slip stiffness B_x C_x mu F_z = 13.3 F_z per
+    /// unit slip, what B_x 10, C_x 1.9 gave before.
     pub b_x: f64,
-    /// `C_x`, longitudinal shape factor, 0 < C_x <= 2. Default 1.9 [E].
+    /// `C_x`, longitudinal shape factor, 0 < C_x <= 2. Default 1 [R]: the
+    /// curve rises to mu F_z and stays there (0.9986 mu F_z at a locked
+    /// wheel), so the tire slides at the template's Coulomb friction, as
+    /// tire-fe's tread does. The earlier 1.9 [E] fell to 0.34 mu F_z at a
+    /// locked wheel: a third of tire-fe's spin-up drag (docs/calibration.md
+    /// entry 26).
     pub c_x: f64,
     /// `B_y`, lateral stiffness factor, 1/rad. Default 8 [E].
     pub b_y: f64,
@@ -60,8 +67,8 @@ impl Default for PointTireInputs {
             carcass_stiffness: 0.0,
             vertical_stiffness: sheet.rated_load / sheet.rated_deflection(),
             vertical_damping: 4000.0,
-            b_x: 10.0,
-            c_x: 1.9,
+            b_x: 19.0,
+            c_x: 1.0,
             b_y: 8.0,
             c_y: 1.3,
             rolling_resistance: 0.02,
@@ -119,7 +126,7 @@ fn table() -> ParameterTable<PointTireInputs> {
         ("vertical_stiffness", "N/m", "linear vertical stiffness (stiffness_model 1)", |p| &mut p.vertical_stiffness),
         ("vertical_damping", "N.s/m", "vertical tire damping [E]", |p| &mut p.vertical_damping),
         ("B_x", "1", "longitudinal magic-formula stiffness factor [E]", |p| &mut p.b_x),
-        ("C_x", "1", "longitudinal magic-formula shape factor, 0 < C_x <= 2 [E]", |p| &mut p.c_x),
+        ("C_x", "1", "longitudinal magic-formula shape factor, 0 < C_x <= 2 (1: slides at mu) [C 26]", |p| &mut p.c_x),
         ("B_y", "1", "lateral magic-formula stiffness factor, per rad of slip angle [E]", |p| &mut p.b_y),
         ("C_y", "1", "lateral magic-formula shape factor, 0 < C_y <= 2 [E]", |p| &mut p.c_y),
         (
