@@ -49,13 +49,7 @@ impl GaussSeidel {
     /// unit in the calling thread, more step each group of independent
     /// neighbours on a pool of that many.
     pub fn new(extrapolation: usize, sequence: Vec<usize>, threads: usize, sys: &System) -> Self {
-        let pool = (threads > 1).then(|| {
-            rayon::ThreadPoolBuilder::new()
-                .num_threads(threads)
-                .thread_name(|i| format!("tailhook-gauss-seidel-{i}"))
-                .build()
-                .expect("a thread pool of the requested size")
-        });
+        let pool = super::worker_pool(threads, "gauss-seidel");
         let groups = if pool.is_some() {
             independent_groups(&sequence, sys)
         } else {

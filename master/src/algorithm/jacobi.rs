@@ -18,13 +18,7 @@ pub struct Jacobi {
 impl Jacobi {
     /// `threads`: 1 steps the units in the calling thread; more use a pool.
     pub fn new(extrapolation: usize, threads: usize) -> Self {
-        let pool = (threads > 1).then(|| {
-            rayon::ThreadPoolBuilder::new()
-                .num_threads(threads)
-                .thread_name(|i| format!("tailhook-jacobi-{i}"))
-                .build()
-                .expect("a thread pool of the requested size")
-        });
+        let pool = super::worker_pool(threads, "jacobi");
         Self { coupler: Coupler::new(extrapolation), pool, states: Vec::new() }
     }
 }

@@ -18,6 +18,18 @@ pub use jacobi::Jacobi;
 pub use step_control::{StepControl, Verdict};
 
 use crate::scenario::{AlgorithmKind, MasterSpec};
+
+/// A pool of `threads` workers named `tailhook-{name}-K`, or none for 1
+/// (the units then step in the calling thread).
+fn worker_pool(threads: usize, name: &'static str) -> Option<rayon::ThreadPool> {
+    (threads > 1).then(|| {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .thread_name(move |i| format!("tailhook-{name}-{i}"))
+            .build()
+            .expect("a thread pool of the requested size")
+    })
+}
 use crate::system::{System, UnitFailure};
 
 /// One macro step of the whole system.
