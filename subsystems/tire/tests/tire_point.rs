@@ -153,16 +153,42 @@ fn spin_up_from_rest_at_constant_speed() {
         run.impulse,
         run.work
     );
-    // Measured: omega -6.3e-5 of v / R_e, impulse +2.9e-4 of I omega, axle
-    // work +2.9e-4 of its own size off the books, dissipated +1.3e-4 of the
-    // spin energy; bounds about 10x each.
-    assert!((omega / target - 1.0).abs() < 6e-4, "omega {omega}, target {target}");
-    assert!((run.impulse / momentum - 1.0).abs() < 3e-3);
-    assert!((run.work + dissipated + ke).abs() < 3e-3 * run.work.abs());
-    assert!((dissipated / ke - 1.0).abs() < 1.3e-3);
+    println!(
+        "relative: omega {:.2e}, impulse {:.2e}, axle work off the books {:.2e}, dissipated over spin energy {:.2e}",
+        omega / target - 1.0,
+        run.impulse / momentum - 1.0,
+        (run.work + dissipated + ke) / run.work.abs(),
+        dissipated / ke - 1.0
+    );
+    // Measured with the slip curve that slides at mu (calibration 26): omega
+    // -2.5e-12 of v / R_e, impulse -1.1e-6 of I omega, axle work +1.1e-6 of
+    // its own size off the books, dissipated +4.9e-12 of the spin energy;
+    // bounds about 10x each. (With C_x 1.9, whose curve peaked near 11 %
+    // slip, they were 6.3e-5, 2.9e-4, 2.9e-4 and 1.3e-4.)
+    assert!((omega / target - 1.0).abs() < 3e-11, "omega {omega}, target {target}");
+    assert!((run.impulse / momentum - 1.0).abs() < 1.2e-5);
+    assert!((run.work + dissipated + ke).abs() < 1.2e-5 * run.work.abs());
+    assert!((dissipated / ke - 1.0).abs() < 5e-11);
     assert!(run.omega.windows(2).all(|w| w[1] >= w[0]), "the spin-up is monotonic");
     // Rolling freely at the end: the drag is below 1 % of mu F_z.
     assert!(h.get("longitudinal_force").abs() < 1e-2 * MU * h.get("vertical_load"));
+}
+
+/// Regression (issue 19, docs/calibration.md 26): a locked wheel slides at
+/// the template's friction, as tire-fe's tread does. With the earlier C_x
+/// of 1.9 the curve fell to sin(1.9 atan(10)) = 0.34 of mu F_z at kappa =
+/// -1, so a wheel spinning up at touchdown dragged at a third of it. Now
+/// sin(C_x atan(B_x)) with the defaults C_x 1, B_x 19: 0.99862 mu F_z, to
+/// rounding (the slip is exactly -1 and the load far from the floor).
+#[test]
+fn a_locked_wheel_drags_at_the_template_friction() {
+    let mut h = Harness::new();
+    level(&mut h, 0.045, Vector3::new(60.0, 0.0, 0.0));
+    h.initialize().unwrap();
+    assert_eq!(h.get("slip_ratio"), -1.0);
+    let drag = -h.get("longitudinal_force") / (MU * h.get("vertical_load"));
+    let closed = (1.0 * 19.0_f64.atan()).sin();
+    assert!((drag - closed).abs() < 1e-9, "drag over mu F_z {drag}, closed form {closed}");
 }
 
 /// Sub-steps up to 250 times the default (5 ms, longer than the 1 ms
