@@ -74,7 +74,8 @@ impl GaussSeidel {
     }
 
     /// Pools each group whose overlap would save more than [`POOL_WORTH`]
-    /// per step, once every unit has stepped [`DECIDE_AFTER`] times.
+    /// per step, once every unit has stepped [`DECIDE_AFTER`] times (and
+    /// names them for summary.json); nothing once decided.
     fn decide(&mut self, sys: &System) {
         if self.decided || self.sequence.iter().any(|&u| sys.units[u].steps < DECIDE_AFTER) {
             return;
@@ -87,17 +88,14 @@ impl GaussSeidel {
             let largest = costs.iter().copied().fold(0.0, f64::max);
             self.pooled[g] = costs.len() > 1 && costs.iter().sum::<f64>() - largest > POOL_WORTH;
         }
-        self.decided = true;
-    }
-
-    /// The groups stepped on the pool, by unit name.
-    fn pooled_names(&self, sys: &System) -> Vec<Vec<String>> {
-        self.groups
+        self.concurrent_names = self
+            .groups
             .iter()
             .zip(&self.pooled)
             .filter(|(_, p)| **p)
             .map(|(g, _)| self.sequence[g.clone()].iter().map(|&u| sys.units[u].name.clone()).collect())
-            .collect()
+            .collect();
+        self.decided = true;
     }
 }
 
@@ -190,12 +188,7 @@ impl Algorithm for GaussSeidel {
     }
 
     fn step(&mut self, sys: &mut System, t: f64, h: f64) -> Result<(), UnitFailure> {
-        if !self.decided {
-            self.decide(sys);
-            if self.decided {
-                self.concurrent_names = self.pooled_names(sys);
-            }
-        }
+        self.decide(sys);
         let view = GaussSeidelView {
             sequence: &self.sequence,
             groups: &self.groups,
