@@ -57,10 +57,9 @@ fn main() {
     }
     let (still, top_still, _) = run(&args, 0.0, deflection);
     let (rolling, top_rolling, drag) = run(&args, speed, deflection);
-    let ratio = rolling / still;
     println!(
         "deflection {deflection} m: static {still:.0} N, rolling at {speed} m/s {rolling:.0} N ({:+.1} %), \
          drag {drag:.0} N; crown top {top_still:.4} -> {top_rolling:.4} m",
-        100.0 * (ratio - 1.0)
+        100.0 * (rolling / still - 1.0)
     );
 }
