@@ -16,6 +16,7 @@
 //! - [`cavity`]: cavity volume, follower pressure load, gas law;
 //! - [`model`]: the state and the central-difference sub-step;
 //! - [`stable_step`]: lumped masses, mass scaling and the CFL step;
+//! - [`step_mean`]: the loads handed over, means over the step's sub-steps;
 //! - [`profile`]: the loaded profile polyline for tire-cable contact;
 //! - [`parameters`]: parameters, defaults and checks;
 //! - [`tire_fe`]: the unit.
@@ -28,6 +29,7 @@ pub mod model;
 pub mod parameters;
 pub mod profile;
 pub mod stable_step;
+pub mod step_mean;
 pub mod tire_fe;
 
 pub use tire_fe::{TireFe, TireFePorts};

@@ -4,8 +4,9 @@
 //!
 //! Each macro step is cut into equal sub-steps no longer than the model's
 //! CFL step ([`crate::model`]); the axle kinematics and the cable load are
-//! sampled at each sub-step's end (`input_at`). Outputs are those of the
-//! state at the step's end.
+//! sampled at each sub-step's end (`input_at`). The loads (axle force and
+//! moment, the deck's force and its parts) are the means over the step's
+//! sub-steps ([`crate::step_mean`]); the rest is the state at the step's end.
 //!
 //! Output definitions shared with `tire-point` (its geometry module gives
 //! the heading, lateral and down directions): `deflection` is the depth of
@@ -22,6 +23,7 @@
 use crate::model::Model;
 use crate::parameters::ParameterPorts;
 use crate::profile::{PROFILE_POINTS, profile};
+use crate::step_mean::{MeanLoads, StepMean};
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 use tailhook_deck::{DeckFrame, DeckPort};
@@ -63,13 +65,15 @@ pub struct TireFe {
 }
 
 impl TireFe {
-    /// Writes every output for the kinematics `k` (D) over the deck `deck`.
+    /// Writes every output for the kinematics `k` (D) over the deck `deck`,
+    /// with the loads `loads`.
     fn write(
         &mut self,
         ports: &TireFePorts,
         values: &mut Values,
         k: &Kinematics,
         deck: &DeckFrame,
+        loads: &MeanLoads,
         cable: (Vector3<f64>, Vector3<f64>),
     ) {
         ports.deck.write(values, &self.model.deck_reaction);
@@ -82,11 +86,11 @@ impl TireFe {
             *u = deck.vector_to_global(u);
         }
         let omega = m.spin - k.w.dot(&c.axis);
-        let vertical = e.contact_force.dot(&deck.normal());
-        let longitudinal = e.contact_force.dot(&c.heading);
-        let lateral = e.contact_force.dot(&c.lateral);
-        let force = e.rim_force + cable.0;
-        let moment = e.rim_moment + cable.1;
+        let vertical = loads.contact_force.dot(&deck.normal());
+        let longitudinal = loads.contact_force.dot(&c.heading);
+        let lateral = loads.contact_force.dot(&c.lateral);
+        let force = loads.rim_force + cable.0;
+        let moment = loads.rim_moment + cable.1;
         let bearing = if omega == 0.0 { 0.0 } else { -p.bearing_friction_torque.copysign(omega) };
         let moment =
             moment - moment.dot(&c.axis) * c.axis - bearing * c.axis - p.wheel_inertia * m.spin * k.w.cross(&c.axis);
@@ -213,7 +217,8 @@ impl Unit for TireFe {
         let deck = ports.deck.read(values)?;
         let mut unit = Self { model: Model::on_deck(p, &k, deck)?, profile_polar: Vec::new() };
         let cable = ports.shared.cable.load(|r| values.real(r))?;
-        unit.write(ports, values, &k, &deck, cable);
+        let loads = MeanLoads::of(&unit.model.eval);
+        unit.write(ports, values, &k, &deck, &loads, cable);
         Ok(unit)
     }
 
@@ -221,6 +226,7 @@ impl Unit for TireFe {
         let n = (io.h / self.model.stable_step).ceil().max(1.0);
         let h = io.h / n;
         let (mut end, mut residual) = (None, Vector3::zeros());
+        let mut mean = StepMean::default();
         self.model.deck_reaction.begin();
         for i in 1..=n as u64 {
             let tau = if i == n as u64 { io.h } else { i as f64 * h };
@@ -233,6 +239,7 @@ impl Unit for TireFe {
                 .advance(h, &k, residual.dot(&axis))
                 .map_err(|e| UnitError::new(format!("t = {:.6} s: {}", io.t + tau, e.message)))?;
             self.model.deck_reaction.elapse(h);
+            mean.add(&self.model.eval, h);
             end = Some(k);
         }
         let k = end.expect("at least one sub-step");
@@ -240,7 +247,8 @@ impl Unit for TireFe {
         // force); only the moment it does not make (the last sub-step's, at
         // the step's end inputs) passes on directly.
         let deck = self.model.deck;
-        self.write(ports, io.values, &k, &deck, (Vector3::zeros(), residual));
+        let loads = mean.mean().expect("at least one sub-step");
+        self.write(ports, io.values, &k, &deck, &loads, (Vector3::zeros(), residual));
         Ok(())
     }
 }
