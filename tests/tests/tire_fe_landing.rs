@@ -42,7 +42,7 @@ fn run(fe: bool) -> serde_json::Value {
 /// The fidelity swap of issue 19: the same tires (the data-book sets, each
 /// level with its own rows) at either level. What the issue asks, and what
 /// is met:
-/// - each main gear's peak strut force within 10 % (measured +1.3 %,
+/// - each main gear's peak strut force within 10 % (measured +2.2 %,
 ///   asserted 5 %) and its first contact within 2 ms (measured 0.2 ms
 ///   later with tire-fe, asserted 1 ms). Before tire-fe's sidewall and
 ///   rubber were matched per tire (docs/calibration.md 23) the FE main tire
@@ -52,17 +52,17 @@ fn run(fe: bool) -> serde_json::Value {
 ///   both), asserted 1 ms. Before tire-point's slip curve slid at mu
 ///   (calibration 26) its spin-up drag was a third of tire-fe's, the
 ///   airframe pitched down more slowly and the nose touched 1.4 ms later.
-/// - the nose gear's peak within 10 %: NOT met, measured +44 % (+37 %
-///   while tire-fe counted its mass a second time on the gear, +40 % before
-///   its spectral step; the refined meshes of docs/results.md take it to
-///   +30 % (80 around) and +21 % (160 x 20 x 4), so about half is the
-///   shipped mesh's and +20 % the FE tire's own). docs/results.md
-///   decomposes it: between the sheet's two points the FE tire's curve is
-///   7-10 % stiffer where the peak is, it skids softer while it spins up
-///   (so it deflects 5 mm further), its load rings, and the nose strut's
-///   force, 93 % orifice damping, goes with the square of its stroke rate.
-///   Asserted as measured (below 1.5) so a change shows, and left open in
-///   the issue.
+/// - the nose gear's peak within 10 %: NOT met, measured +37 % (+44 %
+///   while tire-fe handed over its step-end load instead of the step's
+///   mean; 80 elements around the nose tire take it to +26 %). The FE
+///   nose tire's load ripples at the element passing (14 % rms rolling at
+///   60 m/s on the shipped 40 around, 6.7 % on 80), and rolling at 60 m/s
+///   it carries 7-10 % more than standing at the same deflection (its
+///   tread's inertia, mesh-converged), neither of which a point tire
+///   through the sheet's points has; docs/results.md decomposes it. The
+///   nose strut's force, 93 % orifice damping, goes with the square of its
+///   stroke rate. Asserted as measured (below 1.45) so a change shows, and
+///   left open in the issue.
 #[test]
 #[ignore = "slow (11 s): the full suite runs it, cargo test --release --workspace -- --include-ignored"]
 fn landing_with_fe_tires_compares_with_point_tires() {
@@ -86,7 +86,7 @@ fn landing_with_fe_tires_compares_with_point_tires() {
     for k in ["mlg_left_max_force_n", "mlg_right_max_force_n"] {
         assert!((ratio(k) - 1.0).abs() < 0.05, "{k}: ratio {}", ratio(k));
     }
-    assert!(ratio("nlg_max_force_n") < 1.5, "nose gear: ratio {}", ratio("nlg_max_force_n"));
+    assert!(ratio("nlg_max_force_n") < 1.45, "nose gear: ratio {}", ratio("nlg_max_force_n"));
     // First contacts: the issue's 2 ms; measured 0.2 / 0.0 ms, bound 1 ms.
     for (k, bound) in [
         ("mlg_left_first_contact_time_s", 0.001),
@@ -96,9 +96,8 @@ fn landing_with_fe_tires_compares_with_point_tires() {
         let dt = get(&fe, k) - get(&point, k);
         assert!(dt.abs() < bound, "{k} differs by {dt} s");
     }
-    // Stroke +0.1 %, bound 5 %; time of the strut peak 1.4 ms earlier (the
-    // FE tire's stiffer rolling), bound 5 ms; the lowest CG within 0.1 mm,
-    // bound 10 mm.
+    // Stroke +0.2 %, bound 5 %; time of the strut peak 0.7 ms later, bound
+    // 5 ms; the lowest CG within 0.2 mm, bound 10 mm.
     assert!((ratio("mlg_left_max_stroke_m") - 1.0).abs() < 0.05, "stroke ratio {}", ratio("mlg_left_max_stroke_m"));
     let dt = get(&fe, "mlg_left_time_of_max_force_s") - get(&point, "mlg_left_time_of_max_force_s");
     assert!(dt.abs() < 0.005, "time of peak strut force differs by {dt} s");

@@ -77,7 +77,12 @@ fn main() {
             axle.add(h.get("axle.f[3]"));
         }
     }
-    println!("speed {speed} m/s, deflection {deflection} m");
+    println!(
+        "speed {speed} m/s, deflection {deflection} m; sub-step {:.2} us, tire {:.1} kg, last footprint {:.0} cm2",
+        1e6 * h.get("stable_step"),
+        h.get("tire_mass"),
+        1e4 * h.get("contact_area")
+    );
     println!("  deck load:  {}", load.line());
     println!("  axle force: {}", axle.line());
 }
