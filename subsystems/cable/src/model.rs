@@ -33,6 +33,14 @@ use tailhook_interfaces::contact_geometry::{HeadGeometry, HeadShapeRefs};
 /// critical for the 7 m spans' fundamental (omega = pi c_t / s, about 15 rad/s).
 const SETTLE_DAMPING: f64 = 30.0;
 
+/// Strain of the pendant at its pretension while it settles, 1: its axial
+/// stiffness is lowered to pretension / this for the settling (never
+/// raised). Why: the shape a rope settles to under given tensions does not
+/// depend on its EA, but the step that resolves its axial waves does (at
+/// EA = 40 MN on 0.05 m elements, 14 us, for sags that settle over about a
+/// second); at 1 % strain the axial modes no longer set the step.
+const SETTLE_STRAIN: f64 = 0.01;
+
 /// Relative error of the settled centre tension against `pretension` that
 /// ends the rest-length correction, 1 (a tenth of the 2 % the pendant must
 /// hold at rest).
@@ -244,20 +252,31 @@ impl Pendant {
     /// most [`PRETENSION_ITERATIONS`] rounds; the scale by the secant on
     /// the measured centre tension, which converges where the strain
     /// correction alone does not: a slacker pendant sags more between the
-    /// supports and takes back part of the length it was given, 7094 ->
-    /// 5795 -> 5357 -> 5174 N with the strain correction). Why: the rest
-    /// lengths are set for the straight start, and lying in its sags the
-    /// pendant stretches (5 kN asked, 7.09 kN settled); `pretension` is
-    /// the settled mid-span tension, what a deck crew sets and measures.
+    /// supports and takes back part of the length it was given). Why: the
+    /// rest lengths are set for the straight start, and lying in its sags
+    /// the pendant stretches; `pretension` is the settled mid-span tension,
+    /// what a deck crew sets and measures.
+    ///
+    /// All of it runs at the soft axial stiffness of [`SETTLE_STRAIN`];
+    /// then each element is given the rest length at which, at the real
+    /// EA, it carries the tension it settled with, at the length it has.
+    /// Every force (axial, bending, supports, deck) is then what it was:
+    /// the pendant is in the same equilibrium, at its real stiffness.
     fn settle_to_pretension(&mut self, time: f64) {
         if time <= 0.0 {
             return;
         }
-        self.settle(time);
         let target = self.params.pretension;
+        let ea = self.rope.ea;
+        let soft = ea.min(target.max(1.0) / SETTLE_STRAIN);
+        for e in 0..self.rope.elements() {
+            let l = (self.rope.x[e + 1] - self.rope.x[e]).norm();
+            self.rope.set_rest(e, l / (1.0 + target / soft));
+        }
+        self.rope.set_axial_stiffness(soft);
+        self.settle(time);
         let centre = self.rope.elements() / 2;
         let rest0 = self.rope.rest.clone();
-        let ea = self.rope.ea;
         let mut previous: Option<(f64, f64)> = None;
         let mut scale = 1.0;
         for round in 0..=PRETENSION_ITERATIONS {
@@ -267,8 +286,8 @@ impl Pendant {
                 break;
             }
             let next = match previous {
-                Some((s0, t0)) if (t - t0).abs() > 1e-9 * ea => scale - (t - target) * (scale - s0) / (t - t0),
-                _ => scale * (1.0 + t / ea) / (1.0 + target / ea),
+                Some((s0, t0)) if (t - t0).abs() > 1e-9 * soft => scale - (t - target) * (scale - s0) / (t - t0),
+                _ => scale * (1.0 + t / soft) / (1.0 + target / soft),
             };
             previous = Some((scale, t));
             scale = next;
@@ -276,6 +295,14 @@ impl Pendant {
                 self.rope.set_rest(e, r0 * scale);
             }
             self.settle(0.5 * time);
+        }
+        self.rope.internal_forces();
+        self.rope.set_axial_stiffness(ea);
+        for e in 0..self.rope.elements() {
+            let (l, t) = ((self.rope.x[e + 1] - self.rope.x[e]).norm(), self.rope.tension[e]);
+            if t > 0.0 {
+                self.rope.set_rest(e, l / (1.0 + t / ea));
+            }
         }
         self.lead_rest0 = self.rope.rest[0];
     }
@@ -293,12 +320,15 @@ impl Pendant {
         [conjugate(self.rope.tension[0]), conjugate(self.rope.tension[last])]
     }
 
-    /// Dynamic relaxation onto the supports, ends held, no gear, s.
+    /// Dynamic relaxation onto the supports, ends held, no gear, s, at the
+    /// step of the rope as it is and of the springs that act while it
+    /// settles (supports and deck; the hook's and tires' are far).
     fn settle(&mut self, time: f64) {
         if time <= 0.0 {
             return;
         }
-        let dt = self.stable_step();
+        let springs = self.params.support_stiffness.max(self.deck.law.max_stiffness(self.params.radius()));
+        let dt = self.rope.stable_step(springs);
         let steps = (time / dt).ceil() as usize;
         let gear = self.gear.take();
         for _ in 0..steps {

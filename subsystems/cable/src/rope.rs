@@ -200,6 +200,15 @@ impl Rope {
         self.update_damper(e);
     }
 
+    /// Sets the axial stiffness EA (N) with every element's stiffness and
+    /// damper, the rest lengths kept.
+    pub fn set_axial_stiffness(&mut self, ea: f64) {
+        self.ea = ea;
+        for e in 0..self.rest.len() {
+            self.set_rest(e, self.rest[e]);
+        }
+    }
+
     /// Sets the constant load of gravity `g` (m/s2, along -z) on every node.
     pub fn set_gravity(&mut self, g: f64) {
         for (b, m) in self.base_load.iter_mut().zip(&self.mass) {

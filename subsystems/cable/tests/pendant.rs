@@ -212,3 +212,27 @@ fn a_pretensioned_pendant_holds_at_battery() {
         assert!(worst_payout < 1e-5, "payout {worst_payout} m");
     }
 }
+
+/// The pendant settles at a soft axial stiffness (1 % strain at its
+/// pretension) and is then given the rest lengths that carry the settled
+/// tensions at its real EA (`Pendant::settle_to_pretension`). If that
+/// hand-over left any force out of balance, the pendant at rest with its
+/// gear would move off its settled shape at once. Measured: the largest
+/// node movement over 0.2 s is 8.0 um with the hand-over (2.2 um when the
+/// whole settling ran at the real EA, in 5x the steps); with the soft
+/// settling's rest lengths kept at the real EA it is 69 mm. Asserted 50 um.
+#[test]
+fn the_settled_pendant_rests_at_its_real_stiffness() {
+    let p = CableParams::default();
+    let mut pendant = Pendant::new(p, ArrestingGearParams::default(), upright_post(), true, true).unwrap();
+    let x0 = pendant.rope.x.clone();
+    let dt = pendant.stable_step();
+    let mut worst = 0.0f64;
+    for _ in 0..(0.2 / dt).ceil() as usize {
+        pendant.substep(dt, None, &[None, None, None]);
+        let moved = pendant.rope.x.iter().zip(&x0).map(|(x, x0)| (x - x0).norm()).fold(0.0, f64::max);
+        worst = worst.max(moved);
+    }
+    println!("largest node movement over 0.2 s: {:.2} um", 1e6 * worst);
+    assert!(worst < 5e-5, "the settled pendant moved {worst} m");
+}
