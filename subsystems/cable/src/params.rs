@@ -150,8 +150,10 @@ pub struct CableParams {
     /// Gravitational acceleration magnitude along -z, m/s2.
     pub gravity: f64,
     /// Time spent at initialization settling the pendant onto its supports
-    /// (dynamic relaxation with alpha = 30 1/s, ends fixed), s. Default 0.5 [E]
-    /// (about 7 decay times of the slowest span mode).
+    /// (dynamic relaxation with alpha = 30 1/s, ends fixed, at a soft axial
+    /// stiffness: `model.rs`, `SETTLE_STRAIN`), s, and half of it again
+    /// for each rest-length correction. Default 0.5 [E] (about 7 decay
+    /// times of the slowest span mode).
     pub settle_time: f64,
     /// Largest sub-step, s. Default 1e-4.
     pub max_substep: f64,
