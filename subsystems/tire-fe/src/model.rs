@@ -48,6 +48,20 @@ use tailhook_tire_template::geometry::Kinematics;
 /// mode's circular frequency (~50 Hz), so it settles in a few of its periods.
 const INFLATION_DAMPING: f64 = 600.0;
 
+/// Largest free-node force left when the inflation stops, relative to the
+/// largest force the inflation pressure puts on a node of the moulded
+/// shape, 1: what the full `inflation_time` (0.04 s) reached before this
+/// criterion ended it earlier (9.3e-3 N of 1.9 kN on the nose tire).
+const INFLATION_RESIDUAL: f64 = 5e-6;
+
+/// The same for the first inflation, which only measures the growth that
+/// the moulded radius takes off, 1: at 1e-4 the inflated radius has
+/// settled to 1e-7 m (the nose tire), a hundredth of what moves the mould.
+const GROWTH_RESIDUAL: f64 = 1e-4;
+
+/// Sub-steps between the inflation's residual checks, 1.
+const RESIDUAL_CHECK: usize = 25;
+
 /// Deepest tread penetration accepted at the start, m.
 const MAX_INITIAL_PENETRATION: f64 = 1e-3;
 
@@ -162,13 +176,17 @@ impl Model {
     /// against its surface).
     pub fn on_deck(p: TireFeParameters, k: &Kinematics, deck: DeckFrame) -> Result<Self, UnitError> {
         let target = p.mesh.radius;
-        let mut model = Self::inflated(p.clone())?;
-        let growth = model.inflated_radius - target;
+        let first = Self::inflated(p.clone(), None, GROWTH_RESIDUAL)?;
+        let growth = first.inflated_radius - target;
+        let mut moulded = p;
         if growth.abs() > 1e-5 {
-            let mut moulded = p;
             moulded.mesh.radius = target - growth;
-            model = Self::inflated(moulded)?;
         }
+        // Started from the first inflation's displacements (the same mesh
+        // topology on a slightly smaller mould), the second needs a few
+        // hundred sub-steps instead of 0.04 s of them.
+        let mut model = Self::inflated(moulded, Some(&first), INFLATION_RESIDUAL)?;
+        model.set_spectral_step()?;
         // The rim's share of the whole wheel's inertia: what the mesh (its
         // nodes about the spin axis, in the inflated wheel frame) leaves.
         let mesh_inertia: f64 = (0..model.x.len())
@@ -207,8 +225,11 @@ impl Model {
         Ok(model)
     }
 
-    /// Builds the mesh of `p` and inflates it in the wheel frame.
-    fn inflated(p: TireFeParameters) -> Result<Self, UnitError> {
+    /// Builds the mesh of `p` and inflates it in the wheel frame until its
+    /// residual is below `residual` ([`INFLATION_RESIDUAL`]), from the
+    /// inflated displacements of `warm` (a model of the same mesh counts)
+    /// if given. The step is the bound's until [`Model::set_spectral_step`].
+    fn inflated(p: TireFeParameters, warm: Option<&Model>, residual: f64) -> Result<Self, UnitError> {
         let mesh = Mesh::build(p.mesh, p.carcass_meridional, p.carcass_circumferential).map_err(|e| {
             error(format!(
                 "parameters \"tread_thickness\"/\"sidewall_thickness\"/\"rim_width\": the section gives an inverted \
@@ -268,13 +289,24 @@ impl Model {
             mesh,
             p,
         };
-        model.inflate()?;
-        // The run's step: the inflated tire's own spectrum with the contact
-        // and bottoming springs (whose stiffness stays the bound step's).
-        let lambda = model.largest_eigenvalue()?;
-        let penalty_omega2 = model.p.contact_penalty_factor / stable_step.powi(2);
-        model.stable_step = stable_step::spectral_step(lambda, penalty_omega2, SAFETY_FACTOR).min(model.p.max_substep);
+        if let Some(w) = warm.filter(|w| w.x.len() == model.x.len()) {
+            for (a, x) in model.x.iter_mut().enumerate() {
+                if !model.mesh.on_rim[a] {
+                    *x += w.x[a] - w.mesh.positions[a];
+                }
+            }
+        }
+        model.inflate(residual)?;
         Ok(model)
+    }
+
+    /// The run's step: the inflated tire's own spectrum with the contact
+    /// and bottoming springs (whose stiffness stays the bound step's).
+    fn set_spectral_step(&mut self) -> Result<(), UnitError> {
+        let lambda = self.largest_eigenvalue()?;
+        let penalty_omega2 = self.p.contact_penalty_factor / self.stable_step.powi(2);
+        self.stable_step = stable_step::spectral_step(lambda, penalty_omega2, SAFETY_FACTOR).min(self.p.max_substep);
+        Ok(())
     }
 
     /// Largest eigenvalue of M^-1 K of the free nodes about the current
@@ -313,10 +345,22 @@ impl Model {
     }
 
     /// Damped inflation at constant pressure about a fixed rim, in the wheel
-    /// frame, then the gas amount is fixed at the inflated volume.
-    fn inflate(&mut self) -> Result<(), UnitError> {
+    /// frame, for at most `inflation_time` and until the largest free-node
+    /// force is below `residual` times the largest the pressure puts on a
+    /// node of the moulded shape (checked every [`RESIDUAL_CHECK`]
+    /// sub-steps); then the gas amount is fixed at the inflated volume.
+    fn inflate(&mut self, residual: f64) -> Result<(), UnitError> {
         let at_rest =
             Kinematics { r: Vector3::zeros(), q: UnitQuaternion::identity(), v: Vector3::zeros(), w: Vector3::zeros() };
+        let mut pressure_force = vec![Vector3::zeros(); self.x.len()];
+        cavity::add_pressure_forces(
+            &self.mesh.cavity,
+            &self.mesh.positions,
+            &Vector3::zeros(),
+            self.p.inflation_pressure,
+            &mut pressure_force,
+        );
+        let tolerance = residual * pressure_force.iter().map(|f| f.norm()).fold(0.0, f64::max);
         self.gas.volume0 = cavity::volume(&self.mesh.cavity, &self.x, &Vector3::zeros());
         let steps = (self.p.inflation_time / self.stable_step).ceil() as usize;
         let damping = self.p.mass_damping;
@@ -325,8 +369,11 @@ impl Model {
         let gas = self.gas;
         self.gas.exponent = 0.0;
         self.forces(&at_rest, self.stable_step)?;
-        for _ in 0..steps {
+        for i in 1..=steps {
             self.advance(self.stable_step, &at_rest, 0.0)?;
+            if i % RESIDUAL_CHECK == 0 && self.largest_free_force() < tolerance {
+                break;
+            }
         }
         self.p.mass_damping = damping;
         self.gas = gas;
@@ -340,6 +387,11 @@ impl Model {
         self.dissipated = 0.0;
         self.dissipated_parts = [0.0; 4];
         Ok(())
+    }
+
+    /// The largest force on a free node at the last evaluation, N.
+    fn largest_free_force(&self) -> f64 {
+        self.f.iter().zip(&self.mesh.on_rim).filter(|(_, rim)| !**rim).map(|(f, _)| f.norm()).fold(0.0, f64::max)
     }
 
     /// Moves the inflated tire (positions in the wheel frame) to the pose `k`

@@ -96,9 +96,10 @@ pub struct TireFeParameters {
     /// that its critical step reaches this; 0 turns it off. Default 0; the
     /// added mass is an output.
     pub target_step: f64,
-    /// `inflation_time`, s: duration of the damped inflation at start.
-    /// Default 0.04 [E]: several time constants of the inflation's slowest
-    /// mode at the inflation damping.
+    /// `inflation_time`, s: longest duration of each damped inflation at
+    /// start (it ends earlier once converged: model.rs,
+    /// `INFLATION_RESIDUAL`). Default 0.04 [E]: several time constants of
+    /// the inflation's slowest mode at the inflation damping.
     pub inflation_time: f64,
     /// `slip_velocity_floor`, m/s, as tire-point (slip outputs only). Default 1.
     pub slip_velocity_floor: f64,
@@ -228,7 +229,9 @@ fn table() -> ParameterTable<FeTireInputs> {
             &mut p.mass_damping
         }),
         ("target_step", "s", "mass-scaling target step of the hexahedra (0: no scaling)", |p| &mut p.target_step),
-        ("inflation_time", "s", "duration of the damped inflation before the run [E]", |p| &mut p.inflation_time),
+        ("inflation_time", "s", "longest duration of the damped inflation before the run [E]", |p| {
+            &mut p.inflation_time
+        }),
         ("max_substep", "s", "longest internal sub-step (the CFL step is used when smaller)", |p| &mut p.max_substep),
     ];
     for (name, unit, what, field) in rows {
