@@ -42,7 +42,7 @@ fn run(fe: bool) -> serde_json::Value {
 /// The fidelity swap of issue 19: the same tires (the data-book sets, each
 /// level with its own rows) at either level. What the issue asks, and what
 /// is met:
-/// - each main gear's peak strut force within 10 % (measured +2.2 %,
+/// - each main gear's peak strut force within 10 % (measured +2.1 %,
 ///   asserted 5 %) and its first contact within 2 ms (measured 0.2 ms
 ///   later with tire-fe, asserted 1 ms). Before tire-fe's sidewall and
 ///   rubber were matched per tire (docs/calibration.md 23) the FE main tire
@@ -52,9 +52,11 @@ fn run(fe: bool) -> serde_json::Value {
 ///   both), asserted 1 ms. Before tire-point's slip curve slid at mu
 ///   (calibration 26) its spin-up drag was a third of tire-fe's, the
 ///   airframe pitched down more slowly and the nose touched 1.4 ms later.
-/// - the nose gear's peak within 10 %: NOT met, measured +37 % (+44 %
-///   while tire-fe handed over its step-end load instead of the step's
-///   mean; 80 elements around the nose tire take it to +26 %). The FE
+/// - the nose gear's peak within 10 %: NOT met, measured +40 % (+37 %
+///   before the inflation stopped once converged, which moved the tire's
+///   static load by 6e-5: the ripple makes this raw peak good to about
+///   +-2 %; +44 % while tire-fe handed over its step-end load instead of
+///   the step's mean; 80 elements around the nose tire take it to +26 %). The FE
 ///   nose tire's load ripples at the element passing (14 % rms rolling at
 ///   60 m/s on the shipped 40 around, 6.7 % on 80), and rolling at 60 m/s
 ///   it carries 7-10 % more than standing at the same deflection (its
@@ -96,8 +98,8 @@ fn landing_with_fe_tires_compares_with_point_tires() {
         let dt = get(&fe, k) - get(&point, k);
         assert!(dt.abs() < bound, "{k} differs by {dt} s");
     }
-    // Stroke +0.2 %, bound 5 %; time of the strut peak 0.7 ms later, bound
-    // 5 ms; the lowest CG within 0.2 mm, bound 10 mm.
+    // Stroke +0.2 %, bound 5 %; time of the strut peak 0.2 ms earlier,
+    // bound 5 ms; the lowest CG within 0.2 mm, bound 10 mm.
     assert!((ratio("mlg_left_max_stroke_m") - 1.0).abs() < 0.05, "stroke ratio {}", ratio("mlg_left_max_stroke_m"));
     let dt = get(&fe, "mlg_left_time_of_max_force_s") - get(&point, "mlg_left_time_of_max_force_s");
     assert!(dt.abs() < 0.005, "time of peak strut force differs by {dt} s");
