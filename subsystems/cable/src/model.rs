@@ -34,11 +34,13 @@ use tailhook_interfaces::contact_geometry::{HeadGeometry, HeadShapeRefs};
 const SETTLE_DAMPING: f64 = 30.0;
 
 /// Strain of the pendant at its pretension while it settles, 1: its axial
-/// stiffness is lowered to pretension / this for the settling (never
-/// raised). Why: the shape a rope settles to under given tensions does not
-/// depend on its EA, but the step that resolves its axial waves does (at
-/// EA = 40 MN on 0.05 m elements, 14 us, for sags that settle over about a
-/// second); at 1 % strain the axial modes no longer set the step.
+/// stiffness is lowered to the larger of the pretension and the pendant's
+/// weight over this for the settling (never raised; the weight keeps a
+/// pendant set to no pretension from stretching under its own sag). Why:
+/// the shape a rope settles to under given tensions does not depend on its
+/// EA, but the step that resolves its axial waves does (at EA = 40 MN on
+/// 0.05 m elements, 14 us, for sags that settle over about a second); at
+/// 1 % strain the axial modes no longer set the step.
 const SETTLE_STRAIN: f64 = 0.01;
 
 /// Relative error of the settled centre tension against `pretension` that
@@ -268,7 +270,8 @@ impl Pendant {
         }
         let target = self.params.pretension;
         let ea = self.rope.ea;
-        let soft = ea.min(target.max(1.0) / SETTLE_STRAIN);
+        let weight = self.rope.mass.iter().sum::<f64>() * self.params.gravity;
+        let soft = ea.min(target.max(weight).max(1.0) / SETTLE_STRAIN);
         for e in 0..self.rope.elements() {
             let l = (self.rope.x[e + 1] - self.rope.x[e]).norm();
             self.rope.set_rest(e, l / (1.0 + target / soft));

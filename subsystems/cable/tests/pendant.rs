@@ -219,20 +219,29 @@ fn a_pretensioned_pendant_holds_at_battery() {
 /// hand-over left any force out of balance, the pendant at rest with its
 /// gear would move off its settled shape at once. Measured: the largest
 /// node movement over 0.2 s is 8.0 um with the hand-over (2.2 um when the
-/// whole settling ran at the real EA, in 5x the steps); with the soft
-/// settling's rest lengths kept at the real EA it is 69 mm. Asserted 50 um.
+/// whole settling ran at the real EA, in 5x the steps; the centre node
+/// 10 um higher); with the soft settling's rest lengths kept at the real EA
+/// it is 69 mm. A pendant set to no pretension (softened by its weight
+/// instead, and lying on the deck at mid-span as before) moves 5.0 um.
+/// Asserted 50 um.
 #[test]
 fn the_settled_pendant_rests_at_its_real_stiffness() {
-    let p = CableParams::default();
-    let mut pendant = Pendant::new(p, ArrestingGearParams::default(), upright_post(), true, true).unwrap();
-    let x0 = pendant.rope.x.clone();
-    let dt = pendant.stable_step();
-    let mut worst = 0.0f64;
-    for _ in 0..(0.2 / dt).ceil() as usize {
-        pendant.substep(dt, None, &[None, None, None]);
-        let moved = pendant.rope.x.iter().zip(&x0).map(|(x, x0)| (x - x0).norm()).fold(0.0, f64::max);
-        worst = worst.max(moved);
+    for pretension in [CableParams::default().pretension, 0.0] {
+        let p = CableParams { pretension, ..CableParams::default() };
+        let mut pendant = Pendant::new(p, ArrestingGearParams::default(), upright_post(), true, true).unwrap();
+        let x0 = pendant.rope.x.clone();
+        let dt = pendant.stable_step();
+        let mut worst = 0.0f64;
+        for _ in 0..(0.2 / dt).ceil() as usize {
+            pendant.substep(dt, None, &[None, None, None]);
+            let moved = pendant.rope.x.iter().zip(&x0).map(|(x, x0)| (x - x0).norm()).fold(0.0, f64::max);
+            worst = worst.max(moved);
+        }
+        let centre = pendant.rope.tension[pendant.rope.elements() / 2];
+        println!(
+            "pretension {pretension} N: centre {centre:.0} N, largest node movement over 0.2 s {:.2} um",
+            1e6 * worst
+        );
+        assert!(worst < 5e-5, "pretension {pretension} N: the settled pendant moved {worst} m");
     }
-    println!("largest node movement over 0.2 s: {:.2} um", 1e6 * worst);
-    assert!(worst < 5e-5, "the settled pendant moved {worst} m");
 }

@@ -6,15 +6,17 @@
 //! CFL step ([`crate::model`]); the axle kinematics and the cable load are
 //! sampled at each sub-step's end (`input_at`). The loads (axle force and
 //! moment, the deck's force and its parts) are the means over the step's
-//! sub-steps ([`crate::step_mean`]); the rest is the state at the step's end.
+//! sub-steps ([`crate::step_mean`]); the rest is the state at the step's
+//! end, the footprint's pressures and the equivalent stiffness with the
+//! deck load of that instant.
 //!
 //! Output definitions shared with `tire-point` (its geometry module gives
 //! the heading, lateral and down directions): `deflection` is the depth of
 //! the inflated unloaded circle's lowest point below the deck; the forces are
 //! the sum of the deck's nodal contact forces; the slip ratio uses
 //! `R_e = R_inflated - deflection/3` as `tire-point` does, so the two read
-//! alike; `equivalent_stiffness` is the secant vertical_load / deflection in
-//! contact (above 1 mm) and, airborne, the pressure-footprint estimate
+//! alike; `equivalent_stiffness` is the secant deck load / deflection at
+//! the step's end in contact (above 1 mm) and, airborne, the pressure-footprint estimate
 //! `p pi sqrt(D W)` that `tire-point` reports there. The axle load is the
 //! force the tire puts on the rim nodes and its moment about the centre
 //! without the spin component (the free bearing), plus the bearing's
@@ -87,6 +89,9 @@ impl TireFe {
         }
         let omega = m.spin - k.w.dot(&c.axis);
         let vertical = loads.contact_force.dot(&deck.normal());
+        // The footprint's outputs pair a load with the contact of one
+        // instant (the step's end), not with the step's mean.
+        let vertical_now = e.contact_force.dot(&deck.normal());
         let longitudinal = loads.contact_force.dot(&c.heading);
         let lateral = loads.contact_force.dot(&c.lateral);
         let force = loads.rim_force + cable.0;
@@ -96,7 +101,7 @@ impl TireFe {
             moment - moment.dot(&c.axis) * c.axis - bearing * c.axis - p.wheel_inertia * m.spin * k.w.cross(&c.axis);
         let floor = p.slip_velocity_floor;
         let stiffness = if e.contact_nodes > 0 && c.deflection > 1e-3 {
-            vertical / c.deflection
+            vertical_now / c.deflection
         } else {
             p.inflation_pressure * std::f64::consts::PI * (2.0 * m.inflated_radius * p.mesh.width).sqrt()
         };
@@ -131,8 +136,9 @@ impl TireFe {
         values.set_real(ports.gas_pressure, e.pressure);
         values.set_real(ports.cavity_volume, e.volume);
         values.set_real(ports.contact_area, e.contact_area);
-        values.set_real(ports.contact_pressure, if e.contact_area > 0.0 { vertical / e.contact_area } else { 0.0 });
-        let weighted = if vertical > 0.0 { e.contact_pressure_moment / vertical } else { 0.0 };
+        let pressure = if e.contact_area > 0.0 { vertical_now / e.contact_area } else { 0.0 };
+        values.set_real(ports.contact_pressure, pressure);
+        let weighted = if vertical_now > 0.0 { e.contact_pressure_moment / vertical_now } else { 0.0 };
         values.set_real(ports.contact_pressure_weighted, weighted);
         values.set_real(ports.rim_contact_force, e.rim_contact_force);
         values.set_real(ports.tire_mass, m.tire_mass);
