@@ -183,8 +183,8 @@ impl Model {
             moulded.mesh.radius = target - growth;
         }
         // Started from the first inflation's displacements (the same mesh
-        // topology on a slightly smaller mould), the second needs a few
-        // hundred sub-steps instead of 0.04 s of them.
+        // topology on a slightly smaller mould), the second converges in
+        // 64-83 % of the sub-steps a cold start takes.
         let mut model = Self::inflated(moulded, Some(&first), INFLATION_RESIDUAL)?;
         model.set_spectral_step()?;
         // The rim's share of the whole wheel's inertia: what the mesh (its

@@ -253,7 +253,7 @@ impl Unit for TireFe {
         // force); only the moment it does not make (the last sub-step's, at
         // the step's end inputs) passes on directly.
         let deck = self.model.deck;
-        let loads = mean.mean().expect("at least one sub-step");
+        let loads = mean.mean(-self.model.deck_reaction.mean().0).expect("at least one sub-step");
         self.write(ports, io.values, &k, &deck, &loads, (Vector3::zeros(), residual));
         Ok(())
     }
